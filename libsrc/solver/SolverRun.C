@@ -100,6 +100,7 @@ std::string SolverRun::write()
     out.timeIndex = step_;
     out.state["deltaT"] = deltaT_;
     out.state["restSince"] = case_.rest.restSince();
+    for (const auto& [key, value] : case_.integrator->state()) out.state[key] = value;
     out.fields = p.stateFields();
     FieldData derived = case_.system->derivedFields();
     auto& isStatic = derived.labels["static"];
@@ -177,7 +178,7 @@ void SolverRun::logSummary() const
               << ", boundary " << p.nReal() - p.nMaterial() << ")\n"
               << "    steps                : " << stepsThisRun_ << "\n"
               << "    force evaluations    : "
-              << stepsThisRun_*PredictorCorrector::evaluationsPerStep + (stepsThisRun_ > 0) << "\n"
+              << stepsThisRun_*case_.integrator->evaluationsPerStep() + (stepsThisRun_ > 0) << "\n"
               << "    simulated time       : " << t_ - case_.start.time << " s\n"
               << "    wall time            : " << wall << " s\n"
               << "    particle-steps per s : " << (wall > 0 ? particleSteps_/wall : 0) << "\n"
@@ -201,7 +202,8 @@ int SolverRun::run()
     TimeControl& control = *case_.control;
     const ParticleSet& p = system.particles();
     std::cout << "Starting from time " << case_.startName << ": " << p.nReal() << " particles ("
-              << p.nMaterial() << " material), h = " << system.h() << " m\n\n" << std::flush;
+              << p.nMaterial() << " material), h = " << system.h() << " m, time scheme "
+              << case_.integrator->name() << "\n\n" << std::flush;
 
     system.prepare(t_);
     system.computeRates();
@@ -226,7 +228,7 @@ int SolverRun::run()
             throw FatalError(why.str(), "time " + timeName(t_, 10));
         }
         deltaT_ = control.clipStep(t_, stable);
-        integrator_.step(system, t_, deltaT_);
+        case_.integrator->step(system, t_, deltaT_);
         t_ += deltaT_;
         ++step_;
         ++stepsThisRun_;

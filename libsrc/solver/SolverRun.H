@@ -4,7 +4,6 @@
 // message and the last good time directory stays on disk.
 
 #include "solver/SphCase.H"
-#include "timeControl/PredictorCorrector.H"
 
 #include <memory>
 #include <string>
@@ -48,8 +47,6 @@ private:
     const Application& app_;
     //- The case.
     SphCase case_;
-    //- The integrator.
-    PredictorCorrector integrator_;
     //- ParaView output.
     std::unique_ptr<VtkWriter> vtk_;
     //- Current time.

@@ -71,7 +71,9 @@ SphCase SphCase::read(const std::filesystem::path& caseDir)
     const Dictionary particleProps = readDict(caseDir, "constant/particleProperties");
     const scalar spacing = particleProps.getBounded<double>("spacing", 1e-9, 1e6);
 
-    const SphSchemes schemes = SphSchemes::read(readDict(caseDir, "system/sphSchemes"));
+    const Dictionary schemesDict = readDict(caseDir, "system/sphSchemes");
+    const SphSchemes schemes = SphSchemes::read(schemesDict);
+    c.integrator = TimeIntegrator::create(schemesDict);
 
     std::unique_ptr<Rheology> rheology;
     std::unique_ptr<StressTreatment> treatment;
@@ -109,12 +111,19 @@ SphCase SphCase::read(const std::filesystem::path& caseDir)
         std::move(treatment), std::move(boundaries)
     );
 
-    // Carried model state (e.g. the stress of stressRelaxation) from the start time.
+    // Carried model state (e.g. the stress of stressRelaxation, the time
+    // scheme's history) from the start time.
     ParticleSet& p = c.system->particles();
+    c.integrator->initialise(p);
+    bool historyFound = true;
     for (size_t k = 0; k < p.extraNames.size(); ++k)
     {
         const auto found = c.start.fields.scalars.find(p.extraNames[k]);
-        if (found == c.start.fields.scalars.end()) continue;
+        if (found == c.start.fields.scalars.end())
+        {
+            historyFound = false;
+            continue;
+        }
         if (found->second.size() != p.nReal())
         {
             throw FatalError
@@ -126,6 +135,7 @@ SphCase SphCase::read(const std::filesystem::path& caseDir)
         }
         p.extra[k] = found->second;
     }
+    c.integrator->restore(c.start.state, historyFound);
     if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
     return c;
 }

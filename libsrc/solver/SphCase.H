@@ -1,10 +1,11 @@
 #pragma once
 // Reading a case folder into a ready SphSystem: system/controlDict,
-// system/sphSchemes, constant/physicalProperties, constant/particleProperties,
+// system/sphSchemes (with the time scheme), constant/physicalProperties, constant/particleProperties,
 // constant/rheologyProperties, constant/boundaryProperties and the start time.
 
 #include "io/TimeDirectory.H"
 #include "sph/SphSystem.H"
+#include "timeControl/TimeIntegrator.H"
 #include "timeControl/RestDetector.H"
 #include "timeControl/TimeControl.H"
 
@@ -31,6 +32,8 @@ struct SphCase
     std::string startName;
     //- The SPH system at the start time.
     std::unique_ptr<SphSystem> system;
+    //- The time integrator (timeScheme of system/sphSchemes).
+    std::unique_ptr<TimeIntegrator> integrator;
 
     //- Read the case; every error names the file, line and key.
     static SphCase read(const std::filesystem::path& caseDir);

@@ -2,17 +2,20 @@
 
 #include "io/Dictionary.H"
 #include "kernels/Kernel.H"
+#include "timeControl/TimeIntegrator.H"
 
 namespace gsph
 {
 
 SphSchemes SphSchemes::read(const Dictionary& dict)
 {
-    dict.checkKeys
-    ({
+    std::vector<std::string> allowed
+    {
         "kernel", "hFactor", "artificialViscosity", "densityDiffusion", "viscousTerm",
-        "clampBoundaryDensity", "wallVelocity", "gradientCorrection"
-    });
+        "clampBoundaryDensity", "wallVelocity", "gradientCorrection", "timeScheme"
+    };
+    for (const auto& scheme : TimeIntegrator::Selector::names()) allowed.push_back(scheme + "Coeffs");
+    dict.checkKeys(allowed);
     SphSchemes s;
     s.kernel = dict.getChoiceOrDefault("kernel", s.kernel, Kernel::Selector::names());
     s.hFactor = dict.getOrDefaultBounded<double>("hFactor", s.hFactor, 0.5, 4.0);

@@ -1,10 +1,21 @@
 #include "timeControl/PredictorCorrector.H"
 
+#include "io/Dictionary.H"
 #include "particles/ParticleType.H"
 #include "sph/SphSystem.H"
 
 namespace gsph
 {
+
+namespace
+{
+const TimeIntegrator::Selector::Add<PredictorCorrector> addPredictorCorrector("predictorCorrector");
+}
+
+PredictorCorrector::PredictorCorrector(const Dictionary& coeffs)
+{
+    coeffs.checkKeys({});
+}
 
 void PredictorCorrector::step(SphSystem& system, scalar t, scalar dt)
 {

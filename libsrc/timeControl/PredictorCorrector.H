@@ -1,26 +1,34 @@
 #pragma once
 // The predictor-corrector integrator of Monaghan (1994) used by SPHysics
 // (method.md eqs 17-19): a half step with the rates at t^n, the rates at the
-// half step, and phi^{n+1} = 2 phi^{n+1/2} - phi^n.
+// half step, and phi^{n+1} = 2 phi^{n+1/2} - phi^n. Two force evaluations a
+// step, no history: the default scheme, as in the study.
 
-#include "core/Dimension.H"
+#include "timeControl/TimeIntegrator.H"
 
 #include <vector>
 
 namespace gsph
 {
 
-class SphSystem;
-
 //- Advances an SphSystem by one step; keeps its scratch between steps.
-class PredictorCorrector
+class PredictorCorrector : public TimeIntegrator
 {
 public:
-    //- Advance from t by dt; the system's rates must be those at t (after prepare and computeRates).
-    void step(SphSystem& system, scalar t, scalar dt);
+    //- Construct with default settings.
+    PredictorCorrector() = default;
+
+    //- Construct from the (empty) coefficient block.
+    explicit PredictorCorrector(const Dictionary& coeffs);
+
+    //- Name of the scheme.
+    std::string name() const override { return "predictorCorrector"; }
 
     //- Force evaluations per step.
-    static constexpr int evaluationsPerStep = 2;
+    int evaluationsPerStep() const override { return 2; }
+
+    //- Advance from t by dt; the system's rates must be those at t (after prepare and computeRates).
+    void step(SphSystem& system, scalar t, scalar dt) override;
 
 private:
     //- Positions at t^n.

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Restart: a run to T in one go and a run to T/2 resumed to T (startFrom
 latestTime) write identical time directories, bit for bit (binary writeFormat);
-the resumed run says it started from T/2.  startFrom startTime with the startTime
+the resumed run says it started from T/2.  This holds for the predictor-
+corrector (granular a = 3.2 collapse) and for the Verlet scheme (water dam
+break), whose level n-1 and Euler cycle are written with every time.  startFrom startTime with the startTime
 of a written time resumes from that time and again ends bit for bit identical;
 startFrom startTime with a time that was not written is a fatal error."""
 
@@ -115,7 +117,37 @@ def main():
               "startFrom startTime 0.015 (not written) is a fatal error naming the controlDict")
         check(times(missing) == before, "and it writes no time directory")
 
-        print("restart test took %.1f s" % (time.time() - started))
+    verlet_restart()
+    print("restart test took %.1f s" % (time.time() - started))
+
+
+def verlet_restart():
+    """The water dam break (timeScheme verlet) resumed at a write time that
+    falls inside an Euler cycle ends bit for bit as the uninterrupted run."""
+    with case_folder("waterDamBreak", "verletBase") as base:
+        top = os.path.dirname(base)
+        set_entry(base, "system/particleGenDict", "spacing", "0.04")
+        set_entry(base, CONTROL, "writeInterval", "0.01")
+        set_entry(base, CONTROL, "writeVtk", "no")
+        run("particleGen", base)
+        full = copy_case(base, top, "verletFull")
+        set_entry(full, CONTROL, "endTime", T)
+        out = run("granularSPHFoam", full)
+        check("time scheme verlet" in out, "the water dam break runs the Verlet scheme")
+        steps = int(re.search(r"steps\s*:\s*(\d+)", out).group(1))
+        check(steps % 40 != 0, "the run does not end on an Euler step (%d steps)" % steps)
+        fields = os.listdir(os.path.join(full, HALF))
+        check("velocity0X" in fields and "density0" in fields,
+              "time %s holds the Verlet history (velocity0X, density0)" % HALF)
+        resumed = copy_case(base, top, "verletResumed")
+        set_entry(resumed, CONTROL, "endTime", HALF)
+        run("granularSPHFoam", resumed)
+        set_entry(resumed, CONTROL, "endTime", T)
+        out = run("granularSPHFoam", resumed)
+        check("Starting from time %s:" % HALF in out, "the Verlet run resumed from %s" % HALF)
+        for name in ("0.03", T):
+            same_time_directory(os.path.join(full, name), os.path.join(resumed, name),
+                                "Verlet: time %s of the resumed and the uninterrupted run" % name)
 
 
 if __name__ == "__main__":

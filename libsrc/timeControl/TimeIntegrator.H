@@ -1,0 +1,52 @@
+#pragma once
+// A time integrator advances an SphSystem by one step from the rates at the
+// start of the step. Schemes are chosen by name ('timeScheme' in
+// system/sphSchemes, coefficients in '<name>Coeffs') through a selection
+// table that each scheme joins in its own file.
+
+#include "core/Dimension.H"
+#include "core/RunTimeSelectionTable.H"
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace gsph
+{
+
+class Dictionary;
+class ParticleSet;
+class SphSystem;
+
+//- Base of the time-integration schemes.
+class TimeIntegrator
+{
+public:
+    //- The selection table, built from the scheme's coefficient block.
+    using Selector = RunTimeSelectionTable<TimeIntegrator, const Dictionary&>;
+
+    virtual ~TimeIntegrator() = default;
+
+    //- Build the scheme named by 'timeScheme' in system/sphSchemes (default predictorCorrector).
+    static std::unique_ptr<TimeIntegrator> create(const Dictionary& sphSchemes);
+
+    //- Name of the scheme.
+    virtual std::string name() const = 0;
+
+    //- Force evaluations per step.
+    virtual int evaluationsPerStep() const = 0;
+
+    //- Register any history the scheme carries between steps as extra particle fields.
+    virtual void initialise(ParticleSet& particles) {}
+
+    //- Advance from t by dt; the system's rates must be those at t (after prepare and computeRates).
+    virtual void step(SphSystem& system, scalar t, scalar dt) = 0;
+
+    //- Scalars to write with a time directory so that a resumed run continues exactly.
+    virtual std::map<std::string, scalar> state() const { return {}; }
+
+    //- Resume from the state of a time directory; historyFound says whether its history fields were read.
+    virtual void restore(const std::map<std::string, scalar>& state, bool historyFound) {}
+};
+
+} // namespace gsph

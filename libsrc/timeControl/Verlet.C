@@ -1,0 +1,122 @@
+#include "timeControl/Verlet.H"
+
+#include "io/Dictionary.H"
+#include "particles/ParticleType.H"
+#include "sph/SphSystem.H"
+
+#include <algorithm>
+
+namespace gsph
+{
+
+namespace
+{
+
+const TimeIntegrator::Selector::Add<Verlet> addVerlet("verlet");
+
+//- Key of the Euler-cycle counter in a time directory's state.
+const std::string counterKey = "verletStepsSinceEuler";
+
+//- Index of the extra field called name.
+int extraIndex(const ParticleSet& particles, const std::string& name)
+{
+    const auto found = std::find(particles.extraNames.begin(), particles.extraNames.end(), name);
+    if (found == particles.extraNames.end())
+    {
+        throw FatalError("verlet: the particle set carries no field '" + name + "'");
+    }
+    return static_cast<int>(found - particles.extraNames.begin());
+}
+
+} // namespace
+
+std::vector<std::string> Verlet::historyNames()
+{
+    const char axis[3] = {'X', 'Y', 'Z'};
+    std::vector<std::string> names;
+    for (int d = 0; d < dim; ++d) names.push_back(std::string("velocity0") + axis[d]);
+    names.push_back("density0");
+    return names;
+}
+
+Verlet::Verlet(const Dictionary& coeffs)
+:
+    eulerInterval_((coeffs.checkKeys({"eulerInterval"}), coeffs.getOrDefaultBounded<int>("eulerInterval", 40, 1, 100000)))
+{}
+
+void Verlet::initialise(ParticleSet& particles)
+{
+    // Level n-1 starts equal to level n (the first step is an Euler step anyway).
+    const auto names = historyNames();
+    for (int d = 0; d < dim; ++d)
+    {
+        auto& field = particles.extra[particles.addExtra(names[d])];
+        for (size_t i = 0; i < particles.nReal(); ++i) field[i] = particles.velocity[i][d];
+    }
+    auto& density0 = particles.extra[particles.addExtra(names[dim])];
+    for (size_t i = 0; i < particles.nReal(); ++i) density0[i] = particles.density[i];
+}
+
+void Verlet::step(SphSystem& system, scalar t, scalar dt)
+{
+    Profiler::Scope timer(system.profiler(), Profiler::integration);
+    ParticleSet& p = system.particles();
+    const size_t n = p.nReal();
+    const BoundaryConditions& bc = system.boundaries();
+    const auto names = historyNames();
+    std::vector<scalar*> velocity0(dim);
+    for (int d = 0; d < dim; ++d) velocity0[d] = p.extra[extraIndex(p, names[d])].data();
+    scalar* density0 = p.extra[extraIndex(p, names[dim])].data();
+    if (system.treatment())
+    {
+        extra0_.resize(p.extra.size());
+        for (size_t k = 0; k < p.extra.size(); ++k) extra0_[k].assign(p.extra[k].begin(), p.extra[k].end());
+    }
+
+    // An Euler step restarts from level n alone; the others leap from n-1.
+    const bool euler = sinceEuler_ == 0;
+    const scalar leap = euler ? dt : 2*dt;
+    const auto& G = system.densityRate();
+    const auto& F = system.acceleration();
+    #pragma omp parallel for schedule(static)
+    for (size_t i = 0; i < n; ++i)
+    {
+        Vector vOld;
+        for (int d = 0; d < dim; ++d) vOld[d] = velocity0[d][i];
+        const scalar rhoOld = density0[i];
+        const Vector v = p.velocity[i];
+        const scalar rho = p.density[i];
+        for (int d = 0; d < dim; ++d) velocity0[d][i] = v[d];
+        density0[i] = rho;
+        p.density[i] = (euler ? rho : rhoOld) + leap*G[i];
+        if (p.type[i] == material)
+        {
+            p.position[i] += dt*v + 0.5*dt*dt*F[i];
+            p.velocity[i] = (euler ? v : vOld) + leap*F[i];
+        }
+        else
+        {
+            // Prescribed motion: the mid-step velocity moves a wall exactly
+            // for velocities that are piecewise linear in time.
+            p.position[i] += dt*bc.groupVelocity(p.group[i], t + 0.5*dt);
+            p.velocity[i] = bc.groupVelocity(p.group[i], t + dt);
+        }
+    }
+    if (system.treatment()) system.advanceStress(extra0_, dt);
+    system.clampBoundaryDensity();
+    sinceEuler_ = (sinceEuler_ + 1) % eulerInterval_;
+}
+
+std::map<std::string, scalar> Verlet::state() const
+{
+    return {{counterKey, static_cast<scalar>(sinceEuler_)}};
+}
+
+void Verlet::restore(const std::map<std::string, scalar>& state, bool historyFound)
+{
+    const auto found = state.find(counterKey);
+    sinceEuler_ = historyFound && found != state.end()
+        ? static_cast<int>(found->second) % eulerInterval_ : 0;
+}
+
+} // namespace gsph

@@ -1,0 +1,57 @@
+#pragma once
+// The Verlet scheme of Monaghan (1989) as DualSPHysics uses it: one force
+// evaluation a step,
+//   x^{n+1} = x^n + dt v^n + dt^2/2 F^n,
+//   v^{n+1} = v^{n-1} + 2 dt F^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n,
+// and every eulerInterval steps an Euler step (v^{n+1} = v^n + dt F^n,
+// rho^{n+1} = rho^n + dt D^n) that couples the even and odd sequences again.
+// The level n-1 is carried as extra particle fields (velocity0X, ...,
+// density0), so it follows reordering and is written with each time, and a
+// resumed run continues exactly.
+
+#include "timeControl/TimeIntegrator.H"
+
+#include <string>
+#include <vector>
+
+namespace gsph
+{
+
+//- One-evaluation leapfrog-type scheme with periodic Euler steps.
+class Verlet : public TimeIntegrator
+{
+public:
+    //- Construct from the coefficient block (eulerInterval, default 40 as in DualSPHysics).
+    explicit Verlet(const Dictionary& coeffs);
+
+    //- Name of the scheme.
+    std::string name() const override { return "verlet"; }
+
+    //- Force evaluations per step.
+    int evaluationsPerStep() const override { return 1; }
+
+    //- Register the fields of level n-1.
+    void initialise(ParticleSet& particles) override;
+
+    //- Advance from t by dt; the system's rates must be those at t.
+    void step(SphSystem& system, scalar t, scalar dt) override;
+
+    //- The steps taken since the last Euler step.
+    std::map<std::string, scalar> state() const override;
+
+    //- Resume the Euler cycle; without history the next step is an Euler step.
+    void restore(const std::map<std::string, scalar>& state, bool historyFound) override;
+
+    //- Names of the extra fields holding level n-1 (velocity components, then density).
+    static std::vector<std::string> historyNames();
+
+private:
+    //- Steps between Euler steps.
+    int eulerInterval_;
+    //- Steps since the last Euler step (0: the next step is one).
+    int sinceEuler_ = 0;
+    //- Extra state at t^n (for the stress treatment).
+    std::vector<std::vector<scalar>> extra0_;
+};
+
+} // namespace gsph

@@ -1,0 +1,147 @@
+// Unit tests of the Verlet scheme (Monaghan 1989, as in DualSPHysics) on the
+// moving block of MovingBlock.H. References are properties of the scheme:
+//  - without periodic Euler steps it is second order: the first step is an
+//    Euler step with an O(dt^2) local error, the leapfrog v^{n+1} = v^{n-1} +
+//    2 dt F^n after it is second order, so the error at a fixed time falls by
+//    ~4 when dt halves;
+//  - every Euler step adds an O(dt^2) local error, and with a fixed interval
+//    in steps their number grows as 1/dt: the scheme of DualSPHysics
+//    (eulerInterval 40) tends to first order, and is never worse than that;
+//  - level n-1 is carried in extra particle fields that follow the particles
+//    through reordering: after a step, velocity0 and density0 of a particle
+//    are its velocity and density before the step, exactly;
+//  - state() and restore() carry the Euler cycle to a resumed run, which then
+//    follows the uninterrupted run bit for bit.
+
+#include "timeControl/Verlet.H"
+
+#include "MovingBlock.H"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <utility>
+
+namespace
+{
+
+using namespace gsph::test;
+using gsph::ParticleSet;
+using gsph::scalar;
+using gsph::Vector;
+
+//- Index of the extra field called name.
+size_t extraIndex(const ParticleSet& p, const std::string& name)
+{
+    return std::find(p.extraNames.begin(), p.extraNames.end(), name) - p.extraNames.begin();
+}
+
+//- Largest velocity difference between two states of the same particles.
+scalar maxVelocityDifference(const State& a, const State& b)
+{
+    scalar worst = 0;
+    for (const auto& [id, v] : a.v) worst = std::max(worst, (v - b.v.at(id)).norm());
+    return worst;
+}
+
+//- Observed orders of the position and velocity errors at T = 0.12 s (reference: dt/8).
+std::pair<scalar, scalar> observedOrders(const std::string& coeffs)
+{
+    const scalar T = 0.12;
+    const int coarse = 60;   // dt = 2e-3
+    const State reference = runTo(*integrator("verlet", coeffs), T, 8*coarse);
+    const State a = runTo(*integrator("verlet", coeffs), T, coarse);
+    const State b = runTo(*integrator("verlet", coeffs), T, 2*coarse);
+    const scalar xa = maxPositionDifference(a, reference);
+    const scalar xb = maxPositionDifference(b, reference);
+    const scalar va = maxVelocityDifference(a, reference);
+    const scalar vb = maxVelocityDifference(b, reference);
+    EXPECT_GT(xb, 0);
+    EXPECT_GT(vb, 0);
+    std::cout << "verlet " << coeffs << ": position errors " << xa << ", " << xb
+              << " (order " << std::log2(xa/xb) << "), velocity errors " << va << ", " << vb
+              << " (order " << std::log2(va/vb) << ")\n";
+    return {std::log2(xa/xb), std::log2(va/vb)};
+}
+
+// With the reference at dt/8, order p shows as log2((1 - 8^-p)/(2^-p - 8^-p)):
+// 2.07 for p = 2, 1.22 for p = 1.
+TEST(Verlet, SecondOrderWithoutEulerSteps)
+{
+    const auto [position, velocity] = observedOrders("eulerInterval 100000;");
+    EXPECT_GE(position, 1.7);
+    EXPECT_LE(position, 2.5);
+    EXPECT_GE(velocity, 1.7);
+    EXPECT_LE(velocity, 2.5);
+}
+
+TEST(Verlet, PeriodicEulerStepsTendToFirstOrder)
+{
+    // Every 40 steps: two Euler steps in 60, three in 120; not yet first order.
+    const auto [position, velocity] = observedOrders("eulerInterval 40;");
+    EXPECT_GE(position, 1.0);
+    EXPECT_GE(velocity, 1.0);
+}
+
+TEST(Verlet, HistoryFollowsTheParticles)
+{
+    auto system = makeSystem(block());
+    auto scheme = integrator("verlet", "eulerInterval 7;");
+    ParticleSet& p = system->particles();
+    scheme->initialise(p);
+    const size_t vx0 = extraIndex(p, "velocity0X");
+    const size_t rho0Field = extraIndex(p, "density0");
+    ASSERT_LT(rho0Field, p.extra.size());
+    scalar t = 0;
+    system->prepare(t);
+    system->computeRates();
+    long rebuildsBefore = system->rebuilds();
+    for (int k = 0; k < 40; ++k)
+    {
+        const State before = stateOf(p);
+        advance(*system, *scheme, t, stableDt, 1);
+        for (size_t i = 0; i < p.nReal(); ++i)
+        {
+            ASSERT_EQ(p.extra[vx0][i], before.v.at(p.id[i])[0]) << "step " << k << ", particle " << p.id[i];
+            ASSERT_EQ(p.extra[rho0Field][i], before.rho.at(p.id[i])) << "step " << k << ", particle " << p.id[i];
+        }
+    }
+    // The block deforms enough that the lists were rebuilt (and the particles reordered).
+    EXPECT_GT(system->rebuilds(), rebuildsBefore);
+    EXPECT_EQ(scheme->state().at("verletStepsSinceEuler"), 40 % 7);
+}
+
+TEST(Verlet, ResumedRunFollowsTheUninterruptedOne)
+{
+    auto system = makeSystem(block());
+    auto scheme = integrator("verlet", "eulerInterval 40;");
+    scheme->initialise(system->particles());
+    scalar t = 0;
+    system->prepare(t);
+    system->computeRates();
+    advance(*system, *scheme, t, stableDt, 25);
+    // A write: lists rebuilt, the particles and the scheme's state copied.
+    system->prepare(t, true);
+    system->computeRates();
+    auto resumedSystem = makeSystem(system->particles());
+    auto resumed = integrator("verlet", "eulerInterval 40;");
+    resumed->initialise(resumedSystem->particles());
+    resumed->restore(scheme->state(), true);
+    scalar tResumed = t;
+    resumedSystem->prepare(tResumed, true);
+    resumedSystem->computeRates();
+    advance(*system, *scheme, t, stableDt, 30);
+    advance(*resumedSystem, *resumed, tResumed, stableDt, 30);
+    const State a = stateOf(system->particles());
+    const State b = stateOf(resumedSystem->particles());
+    EXPECT_EQ(maxPositionDifference(a, b), 0);
+    for (const auto& [id, v] : a.v) EXPECT_EQ((v - b.v.at(id)).norm(), 0) << "particle " << id;
+    // Without its history a resumed run would start with an Euler step and differ.
+    auto fresh = integrator("verlet", "eulerInterval 40;");
+    fresh->restore(scheme->state(), false);
+    EXPECT_EQ(fresh->state().at("verletStepsSinceEuler"), 0);
+}
+
+} // namespace
