@@ -14,6 +14,8 @@ option(GSPH_NATIVE "Tune for the build machine (-march=native)" ON)
 set(GSPH_DIM 2 CACHE STRING "Number of space dimensions (2 or 3)")
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+# Calls inside the shared library bind locally (no PLT, inlinable).
+add_compile_options(-fno-semantic-interposition)
 if(GSPH_NATIVE AND NOT GSPH_SANITIZE)
     add_compile_options(-march=native)
 endif()

@@ -35,6 +35,14 @@ void CellList::makeGrid(const std::vector<Vector>& positions, size_t n, scalar c
         count_[d] = static_cast<int>(extent) + 1;
         cells *= count_[d];
     }
+    for (int d = 0; d < dim; ++d) axes_[d] = d;
+    std::stable_sort(axes_.begin(), axes_.end(), [&](int a, int b) { return count_[a] < count_[b]; });
+    int stride = 1;
+    for (int d = 0; d < dim; ++d)
+    {
+        stride_[axes_[d]] = stride;
+        stride *= count_[axes_[d]];
+    }
     if (cells > 2.0e8)
     {
         throw FatalError
@@ -48,8 +56,8 @@ void CellList::makeGrid(const std::vector<Vector>& positions, size_t n, scalar c
 int CellList::linearCell(const Vector& x) const
 {
     const Cell c = cellOf(x);
-    int index = c[dim - 1];
-    for (int d = dim - 2; d >= 0; --d) index = index*count_[d] + c[d];
+    int index = 0;
+    for (int d = 0; d < dim; ++d) index += stride_[d]*c[d];
     return index;
 }
 
@@ -71,16 +79,12 @@ void CellList::build(const std::vector<Vector>& positions, size_t n, scalar cell
     for (size_t i = 0; i < n; ++i) sorted_[fill[cellOfParticle[i]]++] = static_cast<int>(i);
 }
 
-std::vector<int> CellList::sortedOrder
-(
-    const std::vector<Vector>& positions,
-    size_t n,
-    scalar cellSize
-)
+std::vector<int> CellList::sliceStarts() const
 {
-    CellList cells;
-    cells.build(positions, n, cellSize);
-    return cells.sorted_;
+    const int slow = axes_[dim - 1];
+    std::vector<int> starts(count_[slow] + 1);
+    for (int k = 0; k <= count_[slow]; ++k) starts[k] = cellStart_[k*stride_[slow]];
+    return starts;
 }
 
 } // namespace gsph

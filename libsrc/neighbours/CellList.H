@@ -1,9 +1,13 @@
 #pragma once
 // Cell-linked list: particles binned into square cells at least as wide as the
 // kernel support, so every neighbour of a particle lies in the adjacent cells.
+// Cells are numbered with the axis of most cells varying slowest, so the
+// slices across it are many and thin: they are the blocks of the symmetric
+// pair loop.
 
 #include "core/Dimension.H"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -17,40 +21,40 @@ public:
     //- Bin the first n positions into cells of the given width.
     void build(const std::vector<Vector>& positions, size_t n, scalar cellSize);
 
-    //- Order of the first n positions sorted by cell (stable), for memory locality.
-    static std::vector<int> sortedOrder
-    (
-        const std::vector<Vector>& positions,
-        size_t n,
-        scalar cellSize
-    );
-
     //- Call visit(j) for every particle j in the cells adjacent to x (itself included).
     template<class Visitor>
     void forEachCandidate(const Vector& x, Visitor&& visit) const
     {
         const Cell c = cellOf(x);
-        const int x0 = std::max(c[0] - 1, 0);
-        const int x1 = std::min(c[0] + 1, count_[0] - 1);
-        if constexpr (dim == 2)
+        const int fast = axes_[0];
+        const int first = std::max(c[fast] - 1, 0);
+        const int last = std::min(c[fast] + 1, count_[fast] - 1);
+        const int a1 = axes_[dim - 1];
+        for (int k1 = std::max(c[a1] - 1, 0); k1 <= std::min(c[a1] + 1, count_[a1] - 1); ++k1)
         {
-            for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, count_[1] - 1); ++y)
+            if constexpr (dim == 2)
             {
-                visitRow(x0 + count_[0]*y, x1 + count_[0]*y, visit);
+                const int row = stride_[a1]*k1;
+                visitRow(first + row, last + row, visit);
             }
-        }
-        else
-        {
-            for (int z = std::max(c[2] - 1, 0); z <= std::min(c[2] + 1, count_[2] - 1); ++z)
+            else
             {
-                for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, count_[1] - 1); ++y)
+                const int a2 = axes_[1];
+                for (int k2 = std::max(c[a2] - 1, 0); k2 <= std::min(c[a2] + 1, count_[a2] - 1); ++k2)
                 {
-                    const int row = count_[0]*(y + count_[1]*z);
-                    visitRow(x0 + row, x1 + row, visit);
+                    const int row = stride_[a1]*k1 + stride_[a2]*k2;
+                    visitRow(first + row, last + row, visit);
                 }
             }
         }
     }
+
+    //- Offsets into the sorted order where each slice of cells along the
+    //- slowest axis (the one with most cells) starts, one extra entry at the end.
+    std::vector<int> sliceStarts() const;
+
+    //- The particles sorted by cell (stable): the order that gives memory locality.
+    const std::vector<int>& sorted() const { return sorted_; }
 
     //- Number of cells.
     size_t nCells() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
@@ -91,6 +95,10 @@ private:
     scalar inverseSize_ = 1;
     //- Number of cells in each direction.
     std::array<int, dim> count_{};
+    //- The axes from fastest to slowest varying in the cell index (fewest cells first).
+    std::array<int, dim> axes_{};
+    //- Step of the cell index along each axis.
+    std::array<int, dim> stride_{};
     //- Offset of each cell's first particle in sorted_ (one extra entry at the end).
     std::vector<int> cellStart_;
     //- Particle indices sorted by cell.

@@ -1,5 +1,7 @@
 #include "neighbours/NeighbourList.H"
 
+#include <algorithm>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -17,6 +19,7 @@ void NeighbourList::build
 {
     const scalar radius2 = radius*radius;
     offsets_.assign(nReal + 1, 0);
+    lowerCount_.assign(nReal, 0);
     int nThreads = 1;
 #ifdef _OPENMP
     nThreads = omp_get_max_threads();
@@ -45,6 +48,13 @@ void NeighbourList::build
                     buffer.push_back(j);
                 }
             });
+            // Ascending: the partners j > i of the symmetric pair loop form the tail.
+            std::sort(buffer.begin() + before, buffer.end());
+            lowerCount_[i] = static_cast<int>
+            (
+                std::lower_bound(buffer.begin() + before, buffer.end(), static_cast<int>(i))
+              - (buffer.begin() + before)
+            );
             offsets_[i + 1] = buffer.size() - before;
         }
     }

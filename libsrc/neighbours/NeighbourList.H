@@ -2,6 +2,8 @@
 // Verlet neighbour lists: for every real particle, the particles within the
 // kernel support plus a skin, found once through the cell list and reused by
 // every pass of every step until some particle has moved half the skin.
+// Each list is ascending, so its entries j > i are the pairs the symmetric
+// loop visits once.
 
 #include "core/Dimension.H"
 #include "neighbours/CellList.H"
@@ -27,6 +29,9 @@ public:
     //- First entry of particle i's list.
     const int* begin(size_t i) const { return indices_.data() + offsets_[i]; }
 
+    //- First entry j > i of particle i's list (the lists are ascending).
+    const int* upperBegin(size_t i) const { return indices_.data() + offsets_[i] + lowerCount_[i]; }
+
     //- One past the last entry of particle i's list.
     const int* end(size_t i) const { return indices_.data() + offsets_[i + 1]; }
 
@@ -36,8 +41,10 @@ public:
 private:
     //- Start of each particle's list in indices_ (one extra entry at the end).
     std::vector<size_t> offsets_;
-    //- The neighbour indices, particle by particle, in cell order.
+    //- The neighbour indices, particle by particle, each list ascending.
     std::vector<int> indices_;
+    //- Number of entries j < i in particle i's list.
+    std::vector<int> lowerCount_;
 };
 
 } // namespace gsph

@@ -2,21 +2,31 @@
 // The neighbour loop, written once: for particle i, every particle j != i
 // within the kernel support, with the separation r_ij = x_i - x_j and r_ij^2.
 // Physics code calls it with a small pair function and never touches the
-// cells or lists.
+// cells or lists. forEachPair is its symmetric twin: each pair once, for
+// terms whose reaction on j follows from the action on i.
 
 #include "neighbours/NeighbourList.H"
 
 #include <vector>
 
+//- Inline the pair function and everything it calls into the loop (GCC and
+//- Clang): a large pair body would otherwise be called once per pair.
+#if defined(__GNUC__)
+#define GSPH_INLINE_PAIRS __attribute__((flatten))
+#else
+#define GSPH_INLINE_PAIRS
+#endif
+
 namespace gsph
 {
 
-//- Call pair(j, rij, r2) for every neighbour j of particle i within sqrt(radius2).
+//- Call pair(j, rij, r2) for every neighbour j of particle i within sqrt(radius2);
+//- position is the start of the positions (a raw pointer, so the loop keeps it in a register).
 template<class PairFunction>
-inline void forEachNeighbour
+GSPH_INLINE_PAIRS inline void forEachNeighbour
 (
     const NeighbourList& list,
-    const std::vector<Vector>& position,
+    const Vector* position,
     scalar radius2,
     size_t i,
     PairFunction&& pair
@@ -29,6 +39,49 @@ inline void forEachNeighbour
         const Vector rij = xi - position[j];
         const scalar r2 = rij.squaredNorm();
         if (r2 < radius2) pair(j, rij, r2);
+    }
+}
+
+//- Call pair(j, rij, r2) for every neighbour j > i of particle i within
+//- sqrt(radius2): over all i, each pair of real particles once. A halo copy
+//- (j >= nReal) is a partner of i only: its source has i's copy in its own list.
+template<class PairFunction>
+GSPH_INLINE_PAIRS inline void forEachPair
+(
+    const NeighbourList& list,
+    const Vector* position,
+    scalar radius2,
+    size_t i,
+    PairFunction&& pair
+)
+{
+    const Vector xi = position[i];
+    for (const int* k = list.upperBegin(i); k != list.end(i); ++k)
+    {
+        const int j = *k;
+        const Vector rij = xi - position[j];
+        const scalar r2 = rij.squaredNorm();
+        if (r2 < radius2) pair(j, rij, r2);
+    }
+}
+
+//- Run body(i) for every particle, slice by slice (CellList::sliceStarts()):
+//- the even slices in parallel, then the odd ones. body(i) may add to
+//- particle i and to any later particle within a cell width: those lie in
+//- the same or the next slice, which no other thread touches in that phase,
+//- and every particle receives its contributions in the same order whatever
+//- the number of threads.
+template<class Body>
+inline void forEachParticleBySlices(const std::vector<int>& sliceStarts, Body&& body)
+{
+    const int nSlices = static_cast<int>(sliceStarts.size()) - 1;
+    for (int phase = 0; phase < 2; ++phase)
+    {
+        #pragma omp parallel for schedule(dynamic, 1)
+        for (int s = phase; s < nSlices; s += 2)
+        {
+            for (int i = sliceStarts[s]; i < sliceStarts[s + 1]; ++i) body(static_cast<size_t>(i));
+        }
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -93,7 +94,10 @@ void SphSystem::rebuildNeighbours()
 {
     particles_.clearHalo();
     boundaries_.periodic().wrap(particles_);
-    particles_.permute(CellList::sortedOrder(particles_.position, particles_.nReal(), cellSize_));
+    CellList sorter;
+    sorter.build(particles_.position, particles_.nReal(), cellSize_);
+    particles_.permute(sorter.sorted());
+    slices_ = sorter.sliceStarts();
     if (boundaries_.periodic().any()) boundaries_.periodic().build(particles_, cellSize_);
     cells_.build(particles_.position, particles_.size(), cellSize_);
     neighbours_.build(cells_, particles_.position, particles_.nReal(), cellSize_);
@@ -107,12 +111,14 @@ void SphSystem::computePressure()
     pressure_.resize(n);
     soundSpeed_.resize(n);
     pOverRho2_.resize(n);
+    volume_.resize(n);
     forEachParticle(n, [&](size_t i)
     {
         const scalar rho = particles_.density[i];
         pressure_[i] = eos_.pressure(rho);
         soundSpeed_[i] = eos_.soundSpeed(rho);
         pOverRho2_[i] = pressure_[i]/(rho*rho);
+        volume_[i] = particles_.mass[i]/rho;
     });
 }
 
@@ -128,11 +134,10 @@ void SphSystem::computeViscousGeometry()
 {
     const size_t nReal = particles_.nReal();
     const size_t n = particles_.size();
-    const auto& x = particles_.position;
-    const auto& v = particles_.velocity;
-    const auto& m = particles_.mass;
-    const auto& rho = particles_.density;
-    const auto& type = particles_.type;
+    const Vector* x = particles_.position.data();
+    const Vector* v = particles_.velocity.data();
+    const int* type = particles_.type.data();
+    const scalar* volumeOf = volume_.data();
     const scalar radius2 = table_.radiusSquared();
     const scalar eta2 = 0.01*h_*h_;
     // S and the wall velocities serve only the viscous terms.
@@ -153,7 +158,7 @@ void SphSystem::computeViscousGeometry()
         forEachNeighbour(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
         {
             const scalar F = table_.gradientFactor(r2);
-            const scalar volume = m[j]/rho[j];
+            const scalar volume = volumeOf[j];
             M -= volume*F*rij*rij.transpose();
             if (viscous) S += volume*F*r2*r2/(r2 + eta2);
             if (wall && type[j] == material)
@@ -196,21 +201,19 @@ void SphSystem::computeStress()
     tau_.resize(nReal);
     tauOverRho2_.resize(particles_.size());
     compactViscosity_.resize(particles_.size());
-    const auto& x = particles_.position;
-    const auto& v = particles_.velocity;
-    const auto& m = particles_.mass;
-    const auto& rho = particles_.density;
+    const Vector* x = particles_.position.data();
+    const Vector* vv = wallVelocity_.data();
+    const scalar* volumeOf = volume_.data();
     const scalar radius2 = table_.radiusSquared();
 
     forEachParticle(nReal, [&](size_t i)
     {
         Tensor L = Tensor::Zero();
-        const auto& vv = wallVelocity_;
         const Vector vi = vv[i];
         forEachNeighbour(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
         {
             const Vector gradW = table_.gradientFactor(r2)*rij;
-            L += pair::velocityGradient(m[j]/rho[j], vi - vv[j], gradW);
+            L += pair::velocityGradient(volumeOf[j], vi - vv[j], gradW);
         });
         velocityGradient_[i] = L*gradientCorrection_[i];
     });
@@ -220,7 +223,7 @@ void SphSystem::computeStress()
 
 void SphSystem::computeViscosity()
 {
-    const auto& rho = particles_.density;
+    const scalar* rho = particles_.density.data();
     forEachParticle(particles_.nReal(), [&](size_t i)
     {
         strainRate_[i] =
@@ -233,7 +236,7 @@ void SphSystem::computeViscosity()
 void SphSystem::computeStressOverRho2()
 {
     const size_t nReal = particles_.nReal();
-    const auto& rho = particles_.density;
+    const scalar* rho = particles_.density.data();
     treatment_->stress(particles_, stressInputs(), *rheology_, tau_);
     const scalar limit = eos_.rho0()*eos_.c0()*h_;
     forEachParticle(nReal, [&](size_t i)
@@ -250,8 +253,8 @@ void SphSystem::computeStressOverRho2()
     // extrapolate the pressure): their own velocity gradient, built from
     // extrapolated velocities, means nothing. Plain dynamic walls keep their own.
     if (!schemes_.extrapolateWallVelocity) return finishStressHalo();
-    const auto& x = particles_.position;
-    const auto& type = particles_.type;
+    const Vector* x = particles_.position.data();
+    const int* type = particles_.type.data();
     const scalar radius2 = table_.radiusSquared();
     std::vector<Tensor> wallStress(nReal);
     std::vector<scalar> wallViscosity(nReal);
@@ -302,11 +305,11 @@ void SphSystem::computeForces()
     constexpr bool diffusionTerm = Diffusion != SphSchemes::Diffusion::none;
 
     const size_t nReal = particles_.nReal();
-    const auto& x = particles_.position;
-    const auto& v = particles_.velocity;
-    const auto& m = particles_.mass;
-    const auto& rho = particles_.density;
-    const auto& type = particles_.type;
+    const Vector* x = particles_.position.data();
+    const Vector* v = particles_.velocity.data();
+    const scalar* m = particles_.mass.data();
+    const scalar* rho = particles_.density.data();
+    const int* type = particles_.type.data();
     const scalar radius2 = table_.radiusSquared();
     const scalar h = h_;
     const scalar eta2 = 0.01*h*h;
@@ -319,78 +322,116 @@ void SphSystem::computeForces()
     densityRate_.resize(nReal);
     acceleration_.resize(nReal);
     muMax_.resize(nReal);
+    // Raw pointers: the pair loop keeps them in registers.
+    const scalar* pOverRho2 = pOverRho2_.data();
+    const scalar* soundSpeed = soundSpeed_.data();
+    const scalar* volumeOf = volume_.data();
+    const Vector* wallVelocity = wallVelocity_.data();
+    const Tensor* gradientCorrection = gradientCorrection_.data();
+    const scalar* laplacianCorrection = laplacianCorrection_.data();
+    const Tensor* tauOverRho2 = tauOverRho2_.data();
+    const scalar* compactViscosity = compactViscosity_.data();
 
-    forEachParticle(nReal, [&](size_t i)
+    std::fill(densityRate_.begin(), densityRate_.end(), scalar(0));
+    std::fill(acceleration_.begin(), acceleration_.end(), Vector::Zero());
+    std::fill(muMax_.begin(), muMax_.end(), scalar(0));
+    scalar* drhoOf = densityRate_.data();
+    Vector* accOf = acceleration_.data();
+    scalar* muMaxOf = muMax_.data();
+
+    // Each pair once: i gets m_j f and j gets -m_i f for the momentum terms
+    // (f antisymmetric per unit mass), and the continuity and diffusion terms
+    // likewise; j's share is skipped for halo copies.
+    forEachParticleBySlices(slices_, [&](size_t i)
     {
         const Vector vi = v[i];
-        const Vector vvi = viscous ? wallVelocity_[i] : vi;
+        const Vector vvi = viscous ? wallVelocity[i] : vi;
         const scalar rhoi = rho[i];
-        const scalar pi = pOverRho2_[i];
-        const scalar ci = soundSpeed_[i];
-        const bool momentum = type[i] == material;
+        const scalar mi = m[i];
+        const scalar pi = pOverRho2[i];
+        const scalar ci = soundSpeed[i];
+        const bool materialI = type[i] == material;
         scalar drho = 0;
         scalar muMax = 0;
         Vector acc = Vector::Zero();
-        forEachNeighbour(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+        forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
         {
+            const bool real = static_cast<size_t>(j) < nReal;
+            const bool materialJ = type[j] == material;
             const Vector gradW = table_.gradientFactor(r2)*rij;
             const Vector vij = vi - v[j];
             const scalar mj = m[j];
             const scalar inverseR2 = 1/(r2 + eta2);
-            drho += pair::continuity(mj, vij, gradW);
+            const scalar continuity = pair::continuity(1, vij, gradW);
             // Eq 22, with the same 0.01 h^2 regularisation as the pair terms.
-            muMax = std::max(muMax, std::abs(h*vij.dot(rij))*inverseR2);
-            // Viscous terms see walls through their extrapolated velocity.
-            const Vector vijViscous = viscous ? Vector(vvi - wallVelocity_[j]) : vij;
-            if (!momentum) return;
-            const Vector corrected = correct
-                ? Vector(0.5*(gradientCorrection_[i] + gradientCorrection_[j])*gradW) : gradW;
-            acc += pair::pressure(mj, pi, pOverRho2_[j], corrected);
-            if constexpr (stressTerm)
+            const scalar mu = std::abs(h*vij.dot(rij))*inverseR2;
+            drho += mj*continuity;
+            muMax = std::max(muMax, mu);
+            if (real)
             {
-                acc += pair::stress(mj, tauOverRho2_[i], tauOverRho2_[j], corrected);
-                const scalar etaI = compactViscosity_[i];
-                const scalar etaJ = compactViscosity_[j];
-                // Harmonic mean: the smaller viscosity governs a pair across a yield surface.
-                const scalar etaSum = etaI + etaJ > 0 ? 4*etaI*etaJ/(etaI + etaJ) : 0;
-                acc += pair::laminarViscosity
-                (
-                    mj, 0.5*(laplacianCorrection_[i] + laplacianCorrection_[j])*etaSum,
-                    rhoi, rho[j], vijViscous, rij, inverseR2, gradW
-                );
-            }
-            if constexpr (laminarTerm)
-            {
-                acc += pair::laminarViscosity
-                (
-                    mj, (laplacianCorrection_[i] + laplacianCorrection_[j])*eta,
-                    rhoi, rho[j], vijViscous, rij, inverseR2, gradW
-                );
-            }
-            if constexpr (ArtificialViscosity)
-            {
-                acc += pair::artificialViscosity
-                (
-                    mj, alpha, h, 0.5*(ci + soundSpeed_[j]), 0.5*(rhoi + rho[j]),
-                    vij, rij, inverseR2, gradW
-                );
+                drhoOf[j] += mi*continuity;
+                muMaxOf[j] = std::max(muMaxOf[j], mu);
             }
             if constexpr (diffusionTerm)
             {
-                if (type[j] == material)
+                if (materialI || materialJ)
                 {
                     scalar psi = rho[j] - rhoi;
                     if constexpr (Diffusion == SphSchemes::Diffusion::fourtakas)
                     {
                         psi -= hydrostatic.dot(rij);
                     }
-                    drho += pair::densityDiffusion(deltaHc0, psi, mj/rho[j], rij, inverseR2, gradW);
+                    // Per unit volume of the partner; psi_ji = -psi_ij.
+                    const scalar d = pair::densityDiffusion(deltaHc0, psi, 1, rij, inverseR2, gradW);
+                    if (materialJ) drho += volumeOf[j]*d;
+                    if (materialI && real) drhoOf[j] -= volumeOf[i]*d;
                 }
             }
+            if (!materialI && !(materialJ && real)) return;
+            // Viscous terms see walls through their extrapolated velocity.
+            const Vector vijViscous = viscous ? Vector(vvi - wallVelocity[j]) : vij;
+            const Vector corrected = correct
+                ? Vector(0.5*(gradientCorrection[i] + gradientCorrection[j])*gradW) : gradW;
+            Vector f = pair::pressure(1, pi, pOverRho2[j], corrected);
+            if constexpr (stressTerm)
+            {
+                f += pair::stress(1, tauOverRho2[i], tauOverRho2[j], corrected);
+                const scalar etaI = compactViscosity[i];
+                const scalar etaJ = compactViscosity[j];
+                // Harmonic mean: the smaller viscosity governs a pair across a yield surface.
+                const scalar etaSum = etaI + etaJ > 0 ? 4*etaI*etaJ/(etaI + etaJ) : 0;
+                f += pair::laminarViscosity
+                (
+                    1, 0.5*(laplacianCorrection[i] + laplacianCorrection[j])*etaSum,
+                    rhoi, rho[j], vijViscous, rij, inverseR2, gradW
+                );
+            }
+            if constexpr (laminarTerm)
+            {
+                f += pair::laminarViscosity
+                (
+                    1, (laplacianCorrection[i] + laplacianCorrection[j])*eta,
+                    rhoi, rho[j], vijViscous, rij, inverseR2, gradW
+                );
+            }
+            if constexpr (ArtificialViscosity)
+            {
+                f += pair::artificialViscosity
+                (
+                    1, alpha, h, 0.5*(ci + soundSpeed[j]), 0.5*(rhoi + rho[j]),
+                    vij, rij, inverseR2, gradW
+                );
+            }
+            acc += mj*f;
+            if (real) accOf[j] -= mi*f;
         });
-        densityRate_[i] = drho;
-        acceleration_[i] = momentum ? Vector(acc + gravity_) : Vector::Zero();
-        muMax_[i] = muMax;
+        drhoOf[i] += drho;
+        muMaxOf[i] = std::max(muMaxOf[i], muMax);
+        accOf[i] += acc;
+    });
+    forEachParticle(nReal, [&](size_t i)
+    {
+        acceleration_[i] = type[i] == material ? Vector(acceleration_[i] + gravity_) : Vector::Zero();
     });
 }
 

@@ -102,7 +102,7 @@ public:
     size_t pairCount() const { return neighbours_.size(); }
 
 private:
-    //- Per-particle pressure, sound speed and P/rho^2 of every particle (halo included).
+    //- Per-particle pressure, sound speed, P/rho^2 and volume of every particle (halo included).
     void computePressure();
 
     //- The gradient and Laplacian corrections of each
@@ -165,6 +165,8 @@ private:
     CellList cells_;
     //- The neighbour lists.
     NeighbourList neighbours_;
+    //- Where each slice of the neighbour sort starts (the blocks of the symmetric pair loop).
+    std::vector<int> slices_;
     //- Positions of the real particles when the lists were built.
     std::vector<Vector> positionAtBuild_;
     //- Skin of the lists beyond the kernel support.
@@ -184,6 +186,8 @@ private:
     std::vector<scalar> soundSpeed_;
     //- P / rho^2 (halo included).
     std::vector<scalar> pOverRho2_;
+    //- Volume m / rho (halo included).
+    std::vector<scalar> volume_;
     //- Largest |h v_ij . r_ij / r_ij^2| of each particle (eq 22).
     std::vector<scalar> muMax_;
     //- Velocity seen by the viscous terms (halo included).

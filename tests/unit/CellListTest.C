@@ -60,7 +60,7 @@ struct loopTakes
     L,
     std::void_t<decltype(gsph::forEachNeighbour
     (
-        std::declval<const L&>(), std::declval<const std::vector<Vector>&>(),
+        std::declval<const L&>(), std::declval<const Vector*>(),
         scalar(1), size_t(0), NoPair()
     ))>
 > : std::true_type {};
@@ -90,12 +90,12 @@ public:
     {
         if constexpr (loopTakes<CellList>::value)
         {
-            gsph::forEachNeighbour(cells_, x_, radius2_, i, pair);
+            gsph::forEachNeighbour(cells_, x_.data(), radius2_, i, pair);
         }
         else
         {
 #ifdef GSPH_TEST_HAVE_NEIGHBOUR_LIST
-            gsph::forEachNeighbour(list_, x_, radius2_, i, pair);
+            gsph::forEachNeighbour(list_, x_.data(), radius2_, i, pair);
 #endif
         }
     }
@@ -510,7 +510,7 @@ TEST(CellList, PeriodicWrap)
     EXPECT_THROW(halo.setPeriodic(1, 1.0, 1.0), gsph::FatalError);
 }
 
-// sortedOrder is a permutation of 0..n-1 that groups the particles by cell
+// sorted() is a permutation of 0..n-1 that groups the particles by cell
 // (each cell's particles contiguous) and keeps the original order within a cell.
 TEST(CellList, SortedOrderIsAStablePermutationGroupedByCell)
 {
@@ -521,7 +521,9 @@ TEST(CellList, SortedOrderIsAStablePermutationGroupedByCell)
         x.insert(x.end(), clustered.begin(), clustered.end());
         const scalar cellSize = 0.37;
         const size_t n = x.size() - 50;   // only the first n take part
-        const std::vector<int> order = CellList::sortedOrder(x, n, cellSize);
+        CellList cells;
+        cells.build(x, n, cellSize);
+        const std::vector<int>& order = cells.sorted();
         ASSERT_EQ(order.size(), n);
         std::vector<int> sorted = order;
         std::sort(sorted.begin(), sorted.end());
@@ -554,6 +556,50 @@ TEST(CellList, SortedOrderIsAStablePermutationGroupedByCell)
             }
         }
     }
+}
+
+// The slices across the axis of most cells: in the sorted order, particle k
+// lies in slice s when sliceStarts()[s] <= k < sliceStarts()[s + 1]; a
+// particle within one cell width of a later one lies in the same or the next
+// slice (the property the coloured symmetric pair loop rests on), and the
+// slices run across the longer side of the box.
+TEST(CellList, SlicesAcrossTheLongerSideHoldNeighboursInTheNextSlice)
+{
+    std::mt19937 random(5);
+    std::uniform_real_distribution<scalar> along(0, 6), across(0, 1.5);
+    std::vector<Vector> x(3000);
+    for (auto& p : x)
+    {
+        p = Vector::Zero();
+        p[0] = along(random);
+        p[1] = across(random);
+    }
+    const scalar cellSize = 0.3;
+    CellList cells;
+    cells.build(x, x.size(), cellSize);
+    const std::vector<int> starts = cells.sliceStarts();
+    ASSERT_EQ(starts.front(), 0);
+    ASSERT_EQ(starts.back(), int(x.size()));
+    EXPECT_EQ(starts.size(), size_t(6/cellSize) + 1) << "slices across x, the longer side";
+    std::vector<int> sliceOf(x.size());
+    for (size_t s = 0; s + 1 < starts.size(); ++s)
+    {
+        for (int k = starts[s]; k < starts[s + 1]; ++k) sliceOf[k] = int(s);
+    }
+    const auto& order = cells.sorted();
+    long pairs = 0;
+    for (size_t a = 0; a < x.size(); ++a)
+    {
+        for (size_t b = a + 1; b < x.size(); ++b)
+        {
+            if ((x[order[a]] - x[order[b]]).norm() >= cellSize) continue;
+            ++pairs;
+            const int gap = sliceOf[b] - sliceOf[a];
+            ASSERT_TRUE(gap == 0 || gap == 1) << "sorted positions " << a << " and " << b << ": slices "
+                                              << sliceOf[a] << " and " << sliceOf[b];
+        }
+    }
+    EXPECT_GT(pairs, 10000);
 }
 
 // Every particle within one cell width of x is among forEachCandidate(x).
