@@ -19,7 +19,6 @@ void NeighbourList::build
 {
     const scalar radius2 = radius*radius;
     offsets_.assign(nReal + 1, 0);
-    lowerCount_.assign(nReal, 0);
     int nThreads = 1;
 #ifdef _OPENMP
     nThreads = omp_get_max_threads();
@@ -43,18 +42,11 @@ void NeighbourList::build
             const Vector xi = positions[i];
             cells.forEachCandidate(xi, [&](int j)
             {
-                if (static_cast<size_t>(j) != i && (xi - positions[j]).squaredNorm() < radius2)
+                if (static_cast<size_t>(j) > i && (xi - positions[j]).squaredNorm() < radius2)
                 {
                     buffer.push_back(j);
                 }
             });
-            // Ascending: the partners j > i of the symmetric pair loop form the tail.
-            std::sort(buffer.begin() + before, buffer.end());
-            lowerCount_[i] = static_cast<int>
-            (
-                std::lower_bound(buffer.begin() + before, buffer.end(), static_cast<int>(i))
-              - (buffer.begin() + before)
-            );
             offsets_[i + 1] = buffer.size() - before;
         }
     }

@@ -1,9 +1,9 @@
 #pragma once
-// Verlet neighbour lists: for every real particle, the particles within the
-// kernel support plus a skin, found once through the cell list and reused by
-// every pass of every step until some particle has moved half the skin.
-// Each list is ascending, so its entries j > i are the pairs the symmetric
-// loop visits once.
+// Verlet neighbour lists: for every real particle i, the particles j > i
+// within the kernel support plus a skin (halo copies included), found once
+// through the cell list and reused by every pass of every step until some
+// particle has moved half the skin. Each pair of real particles is listed
+// once, from its lower index.
 
 #include "core/Dimension.H"
 #include "neighbours/CellList.H"
@@ -13,11 +13,11 @@
 namespace gsph
 {
 
-//- Compressed lists of candidate neighbours of the real particles.
+//- Compressed lists of the later candidate neighbours of the real particles.
 class NeighbourList
 {
 public:
-    //- List, for each of the first nReal positions, every particle within radius (halo included).
+    //- List, for each of the first nReal positions, every later particle within radius (halo included).
     void build
     (
         const CellList& cells,
@@ -29,9 +29,6 @@ public:
     //- First entry of particle i's list.
     const int* begin(size_t i) const { return indices_.data() + offsets_[i]; }
 
-    //- First entry j > i of particle i's list (the lists are ascending).
-    const int* upperBegin(size_t i) const { return indices_.data() + offsets_[i] + lowerCount_[i]; }
-
     //- One past the last entry of particle i's list.
     const int* end(size_t i) const { return indices_.data() + offsets_[i + 1]; }
 
@@ -41,10 +38,8 @@ public:
 private:
     //- Start of each particle's list in indices_ (one extra entry at the end).
     std::vector<size_t> offsets_;
-    //- The neighbour indices, particle by particle, each list ascending.
+    //- The neighbour indices, particle by particle, in cell order.
     std::vector<int> indices_;
-    //- Number of entries j < i in particle i's list.
-    std::vector<int> lowerCount_;
 };
 
 } // namespace gsph

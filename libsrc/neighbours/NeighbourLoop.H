@@ -1,9 +1,10 @@
 #pragma once
-// The neighbour loop, written once: for particle i, every particle j != i
-// within the kernel support, with the separation r_ij = x_i - x_j and r_ij^2.
-// Physics code calls it with a small pair function and never touches the
-// cells or lists. forEachPair is its symmetric twin: each pair once, for
-// terms whose reaction on j follows from the action on i.
+// The neighbour loop, written once: for particle i, every later particle
+// j > i within the kernel support, with the separation r_ij = x_i - x_j and
+// r_ij^2, so each pair is met once and a pair function adds its term to i
+// and the matching term to j. Physics code calls it with a small pair
+// function and never touches the cells or lists; forEachParticleBySlices
+// runs it over the threads without two threads adding to one particle.
 
 #include "neighbours/NeighbourList.H"
 
@@ -20,31 +21,9 @@
 namespace gsph
 {
 
-//- Call pair(j, rij, r2) for every neighbour j of particle i within sqrt(radius2);
-//- position is the start of the positions (a raw pointer, so the loop keeps it in a register).
-template<class PairFunction>
-GSPH_INLINE_PAIRS inline void forEachNeighbour
-(
-    const NeighbourList& list,
-    const Vector* position,
-    scalar radius2,
-    size_t i,
-    PairFunction&& pair
-)
-{
-    const Vector xi = position[i];
-    for (const int* k = list.begin(i); k != list.end(i); ++k)
-    {
-        const int j = *k;
-        const Vector rij = xi - position[j];
-        const scalar r2 = rij.squaredNorm();
-        if (r2 < radius2) pair(j, rij, r2);
-    }
-}
-
 //- Call pair(j, rij, r2) for every neighbour j > i of particle i within
 //- sqrt(radius2): over all i, each pair of real particles once. A halo copy
-//- (j >= nReal) is a partner of i only: its source has i's copy in its own list.
+//- (j >= nReal) takes no share: its source meets i's copy in its own list.
 template<class PairFunction>
 GSPH_INLINE_PAIRS inline void forEachPair
 (
@@ -56,7 +35,7 @@ GSPH_INLINE_PAIRS inline void forEachPair
 )
 {
     const Vector xi = position[i];
-    for (const int* k = list.upperBegin(i); k != list.end(i); ++k)
+    for (const int* k = list.begin(i); k != list.end(i); ++k)
     {
         const int j = *k;
         const Vector rij = xi - position[j];

@@ -29,10 +29,11 @@ inline Vector stress(scalar mj, const Tensor& tauOverRho2i, const Tensor& tauOve
     return mj*(tauOverRho2i + tauOverRho2j)*gradW;
 }
 
-//- Velocity gradient contribution (m_j/rho_j) (v_j - v_i) (x) gradW.
-inline Tensor velocityGradient(scalar volumej, const Vector& vij, const Vector& gradW)
+//- Add the velocity gradient contribution (m_j/rho_j) (v_j - v_i) (x) gradW to L
+//- (a rank-one update column by column: no tensor temporary).
+inline void addVelocityGradient(Tensor& L, scalar volumej, const Vector& vij, const Vector& gradW)
 {
-    return -volumej*vij*gradW.transpose();
+    L.noalias() -= (volumej*vij)*gradW.transpose();
 }
 
 //- Monaghan (1992) artificial viscosity acceleration; zero for receding pairs.

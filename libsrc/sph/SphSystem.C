@@ -142,44 +142,79 @@ void SphSystem::computeViscousGeometry()
     const scalar eta2 = 0.01*h_*h_;
     // S and the wall velocities serve only the viscous terms.
     const bool viscous = schemes_.viscous != SphSchemes::Viscous::none;
+    const bool extrapolate = viscous && schemes_.extrapolateWallVelocity;
     wallVelocity_.resize(n);
     gradientCorrection_.resize(n);
     laplacianCorrection_.resize(n);
-    forEachParticle(nReal, [&](size_t i)
+    momentMatrix_.assign(nReal, Tensor::Zero());
+    laplacianSum_.assign(nReal, 0);
+    wallSum_.assign(nReal, Vector::Zero());
+    wallWeight_.assign(nReal, 0);
+    Tensor* M = momentMatrix_.data();
+    scalar* S = laplacianSum_.data();
+    Vector* sum = wallSum_.data();
+    scalar* weight = wallWeight_.data();
+    // M = sum_j V_j (x_j - x_i) (x) grad W: the identity for a complete,
+    // regular neighbourhood; its inverse corrects the gradient (Bonet & Lok
+    // 1999). S = sum_j V_j F r^4/(r^2 + eta^2) is -d likewise (Laplacian).
+    // Both are symmetric in the pair; so is the kernel weight of a wall
+    // particle's material neighbour.
+    forEachParticleBySlices(slices_, [&](size_t i)
     {
-        // M = sum_j V_j (x_j - x_i) (x) grad W: the identity for a complete,
-        // regular neighbourhood; its inverse corrects the gradient (Bonet & Lok
-        // 1999). S = sum_j V_j F r^4/(r^2 + eta^2) is -d likewise (Laplacian).
-        const bool wall = viscous && schemes_.extrapolateWallVelocity && type[i] == boundary;
-        Tensor M = Tensor::Zero();
-        scalar S = 0;
-        Vector sum = Vector::Zero();
-        scalar weight = 0;
-        forEachNeighbour(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+        const bool wallI = extrapolate && type[i] == boundary;
+        const bool materialI = type[i] == material;
+        Tensor Mi = Tensor::Zero();
+        scalar Si = 0;
+        Vector sumI = Vector::Zero();
+        scalar weightI = 0;
+        forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
         {
+            const bool real = static_cast<size_t>(j) < nReal;
             const scalar F = table_.gradientFactor(r2);
-            const scalar volume = volumeOf[j];
-            M -= volume*F*rij*rij.transpose();
-            if (viscous) S += volume*F*r2*r2/(r2 + eta2);
-            if (wall && type[j] == material)
+            // Rank-one updates column by column (no tensor temporary).
+            const Vector Frij = F*rij;
+            Mi.noalias() -= (volumeOf[j]*Frij)*rij.transpose();
+            if (real) M[j].noalias() -= (volumeOf[i]*Frij)*rij.transpose();
+            if (viscous)
             {
-                const scalar w = table_.value(r2);
-                sum += w*v[j];
-                weight += w;
+                const scalar laplacian = F*r2*r2/(r2 + eta2);
+                Si += volumeOf[j]*laplacian;
+                if (real) S[j] += volumeOf[i]*laplacian;
+            }
+            if (!extrapolate) return;
+            const bool wallJ = real && type[j] == boundary && materialI;
+            if (!(wallI && type[j] == material) && !wallJ) return;
+            const scalar w = table_.value(r2);
+            if (wallJ)
+            {
+                sum[j] += w*v[i];
+                weight[j] += w;
+            }
+            else
+            {
+                sumI += w*v[j];
+                weightI += w;
             }
         });
+        M[i] += Mi;
+        S[i] += Si;
+        sum[i] += sumI;
+        weight[i] += weightI;
+    });
+    forEachParticle(nReal, [&](size_t i)
+    {
         // Correct only the discretisation error of nearly complete
         // neighbourhoods; truncated ones (free surface) keep the plain kernel.
-        gradientCorrection_[i] = M.determinant() > minCompleteness
-            ? Tensor(M.inverse()) : Tensor(Tensor::Identity());
-        const scalar kappa = S < 0 ? -dim/S : 1;
+        gradientCorrection_[i] = M[i].determinant() > minCompleteness
+            ? Tensor(M[i].inverse()) : Tensor(Tensor::Identity());
+        const scalar kappa = S[i] < 0 ? -dim/S[i] : 1;
         laplacianCorrection_[i] = kappa > 1/maxLaplacianCorrection && kappa < maxLaplacianCorrection ? kappa : 1;
         // Walls seen by the viscous terms: v_w - (<v> - v_w), the no-slip plane
         // on the wall surface (Adami, Hu & Adams 2012).
         wallVelocity_[i] = v[i];
-        if (wall && weight > 0)
+        if (extrapolate && type[i] == boundary && weight[i] > 0)
         {
-            wallVelocity_[i] = 2*v[i] - sum/weight;
+            wallVelocity_[i] = 2*v[i] - sum[i]/weight[i];
         }
     });
     const auto& source = particles_.haloSource();
@@ -194,7 +229,7 @@ void SphSystem::computeViscousGeometry()
 void SphSystem::computeStress()
 {
     const size_t nReal = particles_.nReal();
-    velocityGradient_.resize(nReal);
+    velocityGradient_.assign(nReal, Tensor::Zero());
     strainRate_.resize(nReal);
     granularPressure_.resize(nReal);
     viscosity_.resize(nReal);
@@ -205,18 +240,23 @@ void SphSystem::computeStress()
     const Vector* vv = wallVelocity_.data();
     const scalar* volumeOf = volume_.data();
     const scalar radius2 = table_.radiusSquared();
+    Tensor* L = velocityGradient_.data();
 
-    forEachParticle(nReal, [&](size_t i)
+    // L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij; j's share has V_i and the same product.
+    forEachParticleBySlices(slices_, [&](size_t i)
     {
-        Tensor L = Tensor::Zero();
+        Tensor Li = Tensor::Zero();
         const Vector vi = vv[i];
-        forEachNeighbour(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+        forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
         {
             const Vector gradW = table_.gradientFactor(r2)*rij;
-            L += pair::velocityGradient(volumeOf[j], vi - vv[j], gradW);
+            const Vector vij = vi - vv[j];
+            pair::addVelocityGradient(Li, volumeOf[j], vij, gradW);
+            if (static_cast<size_t>(j) < nReal) pair::addVelocityGradient(L[j], volumeOf[i], vij, gradW);
         });
-        velocityGradient_[i] = L*gradientCorrection_[i];
+        L[i] += Li;
     });
+    forEachParticle(nReal, [&](size_t i) { L[i] = L[i]*gradientCorrection_[i]; });
     computeViscosity();
     computeStressOverRho2();
 }
@@ -256,31 +296,33 @@ void SphSystem::computeStressOverRho2()
     const Vector* x = particles_.position.data();
     const int* type = particles_.type.data();
     const scalar radius2 = table_.radiusSquared();
-    std::vector<Tensor> wallStress(nReal);
-    std::vector<scalar> wallViscosity(nReal);
+    // Shepard sums over the real material neighbours of each wall particle.
+    std::vector<Tensor> wallStress(nReal, Tensor::Zero());
+    std::vector<scalar> wallViscosity(nReal, 0);
+    std::vector<scalar> wallWeight(nReal, 0);
+    auto add = [&](size_t wall, size_t from, scalar w)
+    {
+        wallStress[wall] += w*tauOverRho2_[from]*(rho[from]*rho[from]);
+        wallViscosity[wall] += w*compactViscosity_[from];
+        wallWeight[wall] += w;
+    };
+    forEachParticleBySlices(slices_, [&](size_t i)
+    {
+        forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector&, scalar r2)
+        {
+            if (static_cast<size_t>(j) >= nReal || type[i] == type[j]) return;
+            const scalar w = table_.value(r2);
+            if (type[i] == boundary) add(i, j, w);
+            else add(j, i, w);
+        });
+    });
     forEachParticle(nReal, [&](size_t i)
     {
         if (type[i] != boundary) return;
-        Tensor sum = Tensor::Zero();
-        scalar eta = 0;
-        scalar weight = 0;
-        forEachNeighbour(neighbours_, x, radius2, i, [&](int j, const Vector&, scalar r2)
-        {
-            if (type[j] != material || static_cast<size_t>(j) >= nReal) return;
-            const scalar w = table_.value(r2);
-            sum += w*tauOverRho2_[j]*(rho[j]*rho[j]);
-            eta += w*compactViscosity_[j];
-            weight += w;
-        });
-        wallStress[i] = weight > 0 ? Tensor(sum/weight) : Tensor(Tensor::Zero());
-        wallViscosity[i] = weight > 0 ? eta/weight : 0;
+        const scalar w = wallWeight[i];
+        tauOverRho2_[i] = w > 0 ? Tensor(wallStress[i]/(w*rho[i]*rho[i])) : Tensor(Tensor::Zero());
+        compactViscosity_[i] = w > 0 ? wallViscosity[i]/w : 0;
     });
-    for (size_t i = 0; i < nReal; ++i)
-    {
-        if (type[i] != boundary) continue;
-        tauOverRho2_[i] = wallStress[i]/(rho[i]*rho[i]);
-        compactViscosity_[i] = wallViscosity[i];
-    }
     finishStressHalo();
 }
 

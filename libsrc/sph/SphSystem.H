@@ -192,6 +192,14 @@ private:
     std::vector<scalar> muMax_;
     //- Velocity seen by the viscous terms (halo included).
     std::vector<Vector> wallVelocity_;
+    //- Moment matrix M of each neighbourhood (real particles; summed pair by pair).
+    std::vector<Tensor> momentMatrix_;
+    //- Laplacian sum S of each neighbourhood (real particles).
+    std::vector<scalar> laplacianSum_;
+    //- Kernel-weighted sum of the material velocities next to each wall particle.
+    std::vector<Vector> wallSum_;
+    //- Sum of those kernel weights.
+    std::vector<scalar> wallWeight_;
     //- Kernel-gradient correction M^-1 of each neighbourhood (halo included).
     std::vector<Tensor> gradientCorrection_;
     //- Laplacian normalisation -d/S of each neighbourhood (halo included).

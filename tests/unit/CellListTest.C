@@ -5,14 +5,10 @@
 // with the same separation vector.
 
 #include "neighbours/CellList.H"
+#include "neighbours/NeighbourList.H"
 #include "neighbours/NeighbourLoop.H"
 #include "neighbours/PeriodicHalo.H"
 #include "particles/ParticleSet.H"
-
-#if __has_include("neighbours/NeighbourList.H")
-#include "neighbours/NeighbourList.H"
-#define GSPH_TEST_HAVE_NEIGHBOUR_LIST 1
-#endif
 
 #include "core/FatalError.H"
 
@@ -44,82 +40,46 @@ using gsph::Vector;
 //- A pair (i, j), i < j, of real particles.
 using Pair = std::pair<int, int>;
 
-//- A pair function that does nothing (to detect which loop signature exists).
-struct NoPair
-{
-    void operator()(int, const Vector&, scalar) const {}
-};
-
-//- Whether gsph::forEachNeighbour takes the neighbour structure L.
-template<class L, class = void>
-struct loopTakes : std::false_type {};
-
-template<class L>
-struct loopTakes
-<
-    L,
-    std::void_t<decltype(gsph::forEachNeighbour
-    (
-        std::declval<const L&>(), std::declval<const Vector*>(),
-        scalar(1), size_t(0), NoPair()
-    ))>
-> : std::true_type {};
-
 //- The library's neighbour search over positions (real particles first):
-//  cells over every position, then gsph::forEachNeighbour for each real
-//  particle, through the cell list or through the Verlet list built from it,
-//  whichever this version of the library loops over. The cells are 10 % wider
-//  than the radius, as the solver builds them.
+//  cells over every position, the Verlet lists built from them and
+//  gsph::forEachPair for each real particle, as the solver runs them (cells
+//  10 % wider than the radius). Each pair the loop meets once is handed out
+//  from both ends, j's end only for a real j, as the pair terms add to both:
+//  the full neighbourhood of each particle that the SPH sums run over.
 class LibrarySearch
 {
 public:
     LibrarySearch(const std::vector<Vector>& x, size_t nReal, scalar radius)
     :
-        x_(x), nReal_(nReal), radius2_(radius*radius)
+        full_(nReal)
     {
         const scalar cellSize = 1.1*radius;
-        cells_.build(x, x.size(), cellSize);
-#ifdef GSPH_TEST_HAVE_NEIGHBOUR_LIST
-        if constexpr (!loopTakes<CellList>::value) list_.build(cells_, x, nReal, cellSize);
-#endif
+        CellList cells;
+        cells.build(x, x.size(), cellSize);
+        gsph::NeighbourList list;
+        list.build(cells, x, nReal, cellSize);
+        for (size_t i = 0; i < nReal; ++i)
+        {
+            gsph::forEachPair(list, x.data(), radius*radius, i, [&](int j, const Vector& rij, scalar)
+            {
+                EXPECT_GT(size_t(j), i) << "the loop hands out only later partners";
+                full_[i].emplace_back(j, rij);
+                if (size_t(j) < nReal) full_[j].emplace_back(int(i), -rij);
+            });
+        }
     }
 
     //- Call pair(j, rij, r2) for each neighbour j of real particle i.
     template<class F>
     void neighbours(size_t i, F&& pair) const
     {
-        if constexpr (loopTakes<CellList>::value)
-        {
-            gsph::forEachNeighbour(cells_, x_.data(), radius2_, i, pair);
-        }
-        else
-        {
-#ifdef GSPH_TEST_HAVE_NEIGHBOUR_LIST
-            gsph::forEachNeighbour(list_, x_.data(), radius2_, i, pair);
-#endif
-        }
+        for (const auto& [j, rij] : full_[i]) pair(j, rij, rij.squaredNorm());
     }
 
-    const CellList& cells() const { return cells_; }
-
 private:
-    const std::vector<Vector>& x_;
-    size_t nReal_;
-    scalar radius2_;
-    CellList cells_;
-#ifdef GSPH_TEST_HAVE_NEIGHBOUR_LIST
-    gsph::NeighbourList list_;
-#endif
+    //- The neighbours of each real particle with their separations.
+    std::vector<std::vector<std::pair<int, Vector>>> full_;
 };
-
-static_assert
-(
-    loopTakes<CellList>::value
-#ifdef GSPH_TEST_HAVE_NEIGHBOUR_LIST
- || loopTakes<gsph::NeighbourList>::value
-#endif
-  , "forEachNeighbour takes neither a CellList nor a NeighbourList"
-);
 
 //- Separation of x_i and x_j with the minimum-image convention in the periodic directions.
 Vector minimumImage(const Vector& xi, const Vector& xj, const std::vector<scalar>& length)

@@ -127,7 +127,9 @@ TEST(Verlet, ResumedRunFollowsTheUninterruptedOne)
     system->computeRates();
     auto resumedSystem = makeSystem(system->particles());
     auto resumed = integrator("verlet", "eulerInterval 40;");
+    // As SphCase: register the history, then read the written fields back.
     resumed->initialise(resumedSystem->particles());
+    resumedSystem->particles().extra = system->particles().extra;
     resumed->restore(scheme->state(), true);
     scalar tResumed = t;
     resumedSystem->prepare(tResumed, true);
