@@ -416,7 +416,9 @@ void SphSystem::computeForces()
             }
             if constexpr (diffusionTerm)
             {
-                if (materialI || materialJ)
+                // Between material particles only: walls keep the plain
+                // continuity equation, as in DualSPHysics.
+                if (materialI && materialJ)
                 {
                     scalar psi = rho[j] - rhoi;
                     if constexpr (Diffusion == SphSchemes::Diffusion::fourtakas)
@@ -425,8 +427,8 @@ void SphSystem::computeForces()
                     }
                     // Per unit volume of the partner; psi_ji = -psi_ij.
                     const scalar d = pair::densityDiffusion(deltaHc0, psi, 1, rij, inverseR2, gradW);
-                    if (materialJ) drho += volumeOf[j]*d;
-                    if (materialI && real) drhoOf[j] -= volumeOf[i]*d;
+                    drho += volumeOf[j]*d;
+                    if (real) drhoOf[j] -= volumeOf[i]*d;
                 }
             }
             if (!materialI && !(materialJ && real)) return;

@@ -1,0 +1,185 @@
+// The rates of gsph::SphSystem (method.md eqs 5-9 with Monaghan artificial
+// viscosity and Fourtakas et al. 2019 density diffusion) against a direct
+// evaluation written here from the equations: every pair i != j within the
+// support, by brute force over all particles, with the analytic kernel. The
+// library visits each pair once through the cell slices; the sums must agree
+// to the kernel table's interpolation error, on a disordered mixture of
+// material and wall particles, on 1 and 2 threads (bit for bit between them).
+
+#include "boundaries/BoundaryConditions.H"
+#include "equationOfState/TaitEquationOfState.H"
+#include "io/Dictionary.H"
+#include "kernels/Kernel.H"
+#include "particles/ParticleSet.H"
+#include "particles/ParticleType.H"
+#include "sph/SphSchemes.H"
+#include "sph/SphSystem.H"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace
+{
+
+using gsph::dim;
+using gsph::ParticleSet;
+using gsph::scalar;
+using gsph::Vector;
+
+constexpr scalar dx = 0.01;
+constexpr scalar rho0 = 1000;
+constexpr scalar c0 = 20;
+constexpr scalar hFactor = 1.3;
+constexpr scalar alpha = 0.1;
+constexpr scalar delta = 0.1;
+
+//- A 30 x 20 lattice, jittered by 0.2 dx, with random velocities and
+//  densities; the bottom three rows and the left three columns are walls.
+ParticleSet mixture()
+{
+    std::mt19937 random(7);
+    std::uniform_real_distribution<scalar> jitter(-0.2*dx, 0.2*dx), speed(-0.5, 0.5), density(-5, 5);
+    ParticleSet p;
+    const int nx = 30, ny = 20;
+    p.resize(nx*ny);
+    for (int k = 0; k < nx*ny; ++k)
+    {
+        const int a = k % nx, b = k / nx;
+        Vector x = Vector::Zero();
+        x[0] = a*dx + jitter(random);
+        x[dim - 1] = b*dx + jitter(random);
+        const bool wall = a < 3 || b < 3;
+        p.position[k] = x;
+        p.velocity[k] = Vector::Zero();
+        if (!wall) for (int d = 0; d < dim; ++d) p.velocity[k][d] = speed(random);
+        p.density[k] = rho0 + density(random);
+        p.mass[k] = rho0*std::pow(dx, dim);
+        p.type[k] = wall ? gsph::boundary : gsph::material;
+        p.group[k] = wall ? 1 : 0;
+        p.id[k] = k;
+    }
+    return p;
+}
+
+//- Density rate and acceleration of each particle by id.
+struct Rates
+{
+    //- drho/dt.
+    std::map<int, scalar> densityRate;
+    //- dv/dt (zero for walls).
+    std::map<int, Vector> acceleration;
+};
+
+//- The library's rates on the given number of threads.
+Rates library(int threads)
+{
+    omp_set_num_threads(threads);
+    gsph::SphSchemes schemes;
+    schemes.hFactor = hFactor;
+    schemes.gradientCorrection = false;
+    schemes.artificialViscosity = true;
+    schemes.alpha = alpha;
+    schemes.diffusion = gsph::SphSchemes::Diffusion::fourtakas;
+    schemes.delta = delta;
+    const ParticleSet particles = mixture();
+    gsph::BoundaryConditions boundaries(gsph::Dictionary::empty("none"), particles);
+    gsph::SphSystem system
+    (
+        particles, schemes, dx, gsph::TaitEquationOfState(rho0, c0, 7), Vector(0, -9.81),
+        nullptr, nullptr, std::move(boundaries)
+    );
+    system.prepare(0, true);
+    system.computeRates();
+    Rates r;
+    const auto& p = system.particles();
+    for (size_t i = 0; i < p.nReal(); ++i)
+    {
+        r.densityRate[p.id[i]] = system.densityRate()[i];
+        r.acceleration[p.id[i]] = system.acceleration()[i];
+    }
+    omp_set_num_threads(2);
+    return r;
+}
+
+//- The same rates summed directly from the equations.
+Rates direct()
+{
+    const ParticleSet p = mixture();
+    const auto kernel = gsph::Kernel::create("wendlandC2", "test");
+    const gsph::TaitEquationOfState eos(rho0, c0, 7);
+    const scalar h = hFactor*dx;
+    const scalar eta2 = 0.01*h*h;
+    const Vector g(0, -9.81);
+    Rates r;
+    for (size_t i = 0; i < p.nReal(); ++i)
+    {
+        const bool materialI = p.type[i] == gsph::material;
+        scalar drho = 0;
+        Vector acc = Vector::Zero();
+        const scalar Pi = eos.pressure(p.density[i]);
+        for (size_t j = 0; j < p.nReal(); ++j)
+        {
+            const Vector rij = p.position[i] - p.position[j];
+            const scalar r2 = rij.squaredNorm();
+            if (j == i || r2 >= std::pow(kernel->support()*h, 2)) continue;
+            const Vector gradW = kernel->gradient(rij, h);
+            const Vector vij = p.velocity[i] - p.velocity[j];
+            const scalar mj = p.mass[j];
+            const scalar rhoj = p.density[j];
+            // Eq 5.
+            drho += mj*vij.dot(gradW);
+            // Fourtakas et al. (2019): psi = rho_j - rho_i - rho0 g.r_ji/c0^2 ... between material particles.
+            if (materialI && p.type[j] == gsph::material)
+            {
+                const scalar hydrostatic = rho0*g.dot(-rij)/(c0*c0);
+                const scalar psi = (rhoj - p.density[i]) - hydrostatic;
+                drho += 2*delta*h*c0*psi*(-rij).dot(gradW)/(r2 + eta2)*mj/rhoj;
+            }
+            if (!materialI) continue;
+            // Eq 6, pressure part, and Monaghan's artificial viscosity.
+            const scalar Pj = eos.pressure(rhoj);
+            acc -= mj*(Pi/(p.density[i]*p.density[i]) + Pj/(rhoj*rhoj))*gradW;
+            const scalar vr = vij.dot(rij);
+            if (vr < 0)
+            {
+                const scalar mu = h*vr/(r2 + eta2);
+                const scalar c = 0.5*(eos.soundSpeed(p.density[i]) + eos.soundSpeed(rhoj));
+                acc -= mj*(-alpha*c*mu/(0.5*(p.density[i] + rhoj)))*gradW;
+            }
+        }
+        r.densityRate[p.id[i]] = drho;
+        r.acceleration[p.id[i]] = materialI ? Vector(acc + g) : Vector::Zero();
+    }
+    return r;
+}
+
+TEST(SphRates, SymmetricPairLoopMatchesDirectSums)
+{
+    const Rates expected = direct();
+    const Rates one = library(1);
+    const Rates two = library(2);
+    scalar rhoScale = 0, accScale = 0;
+    for (const auto& [id, d] : expected.densityRate) rhoScale = std::max(rhoScale, std::abs(d));
+    for (const auto& [id, a] : expected.acceleration) accScale = std::max(accScale, a.norm());
+    ASSERT_GT(rhoScale, 0);
+    ASSERT_GT(accScale, 9.81);
+    int walls = 0;
+    for (const auto& [id, d] : expected.densityRate)
+    {
+        EXPECT_NEAR(one.densityRate.at(id), d, 1e-5*rhoScale) << "particle " << id;
+        EXPECT_NEAR((one.acceleration.at(id) - expected.acceleration.at(id)).norm(), 0, 1e-5*accScale)
+            << "particle " << id;
+        EXPECT_EQ(one.densityRate.at(id), two.densityRate.at(id)) << "particle " << id;
+        EXPECT_EQ(one.acceleration.at(id), two.acceleration.at(id)) << "particle " << id;
+        walls += one.acceleration.at(id).isZero();
+    }
+    EXPECT_EQ(walls, 30*3 + 3*17);
+}
+
+} // namespace
