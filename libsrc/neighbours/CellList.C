@@ -67,16 +67,16 @@ void CellList::build(const std::vector<Vector>& positions, size_t n, scalar cell
     int cells = 1;
     for (int d = 0; d < dim; ++d) cells *= count_[d];
     cellStart_.assign(cells + 1, 0);
-    std::vector<int> cellOfParticle(n);
+    cellOfParticle_.resize(n);
     for (size_t i = 0; i < n; ++i)
     {
-        cellOfParticle[i] = linearCell(positions[i]);
-        ++cellStart_[cellOfParticle[i] + 1];
+        cellOfParticle_[i] = linearCell(positions[i]);
+        ++cellStart_[cellOfParticle_[i] + 1];
     }
     for (int c = 0; c < cells; ++c) cellStart_[c + 1] += cellStart_[c];
-    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+    fill_.assign(cellStart_.begin(), cellStart_.end() - 1);
     sorted_.resize(n);
-    for (size_t i = 0; i < n; ++i) sorted_[fill[cellOfParticle[i]]++] = static_cast<int>(i);
+    for (size_t i = 0; i < n; ++i) sorted_[fill_[cellOfParticle_[i]]++] = static_cast<int>(i);
 }
 
 std::vector<int> CellList::sliceStarts() const

@@ -103,6 +103,10 @@ private:
     std::vector<int> cellStart_;
     //- Particle indices sorted by cell.
     std::vector<int> sorted_;
+    //- Cell of each particle (scratch of build, kept for its storage).
+    std::vector<int> cellOfParticle_;
+    //- Next free place of each cell in sorted_ (scratch of build).
+    std::vector<int> fill_;
 };
 
 } // namespace gsph

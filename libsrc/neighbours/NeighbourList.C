@@ -26,7 +26,9 @@ void NeighbourList::build
     // Each thread lists a contiguous block of particles into its own buffer;
     // the buffers are joined in block order, so the lists do not depend on
     // the number of threads.
-    std::vector<std::vector<int>> buffers(nThreads);
+    // The buffers keep their capacity from one rebuild to the next.
+    std::vector<std::vector<int>>& buffers = threadBuffers_;
+    buffers.resize(nThreads);
     #pragma omp parallel num_threads(nThreads)
     {
         int thread = 0;

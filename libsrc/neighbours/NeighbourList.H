@@ -40,6 +40,8 @@ private:
     std::vector<size_t> offsets_;
     //- The neighbour indices, particle by particle, in cell order.
     std::vector<int> indices_;
+    //- Each thread's share of the lists while they are built.
+    std::vector<std::vector<int>> threadBuffers_;
 };
 
 } // namespace gsph

@@ -15,7 +15,9 @@ namespace
 template<class T>
 void applyOrder(std::vector<T>& v, const std::vector<int>& order)
 {
-    std::vector<T> result(order.size());
+    // One scratch array per element type and thread, reused from call to call.
+    thread_local std::vector<T> result;
+    result.resize(order.size());
     for (size_t k = 0; k < order.size(); ++k) result[k] = v[order[k]];
     v.swap(result);
 }

@@ -94,10 +94,9 @@ void SphSystem::rebuildNeighbours()
 {
     particles_.clearHalo();
     boundaries_.periodic().wrap(particles_);
-    CellList sorter;
-    sorter.build(particles_.position, particles_.nReal(), cellSize_);
-    particles_.permute(sorter.sorted());
-    slices_ = sorter.sliceStarts();
+    sorter_.build(particles_.position, particles_.nReal(), cellSize_);
+    particles_.permute(sorter_.sorted());
+    slices_ = sorter_.sliceStarts();
     if (boundaries_.periodic().any()) boundaries_.periodic().build(particles_, cellSize_);
     cells_.build(particles_.position, particles_.size(), cellSize_);
     neighbours_.build(cells_, particles_.position, particles_.nReal(), cellSize_);

@@ -161,6 +161,8 @@ private:
     std::unique_ptr<StressTreatment> treatment_;
     //- Boundary conditions.
     BoundaryConditions boundaries_;
+    //- The cells of the real particles that sort them (kept for their storage).
+    CellList sorter_;
     //- The neighbour cells.
     CellList cells_;
     //- The neighbour lists.
