@@ -142,6 +142,11 @@ void SphSystem::computeViscousGeometry()
     // S and the wall velocities serve only the viscous terms.
     const bool viscous = schemes_.viscous != SphSchemes::Viscous::none;
     const bool extrapolate = viscous && schemes_.extrapolateWallVelocity;
+    // Without extrapolated walls the velocity gradient needs no result of
+    // this pass but the correction applied after the sum: summed here too.
+    const bool gradient = gradientInGeometryPass();
+    if (gradient) velocityGradient_.assign(nReal, Tensor::Zero());
+    Tensor* L = velocityGradient_.data();
     wallVelocity_.resize(n);
     gradientCorrection_.resize(n);
     laplacianCorrection_.resize(n);
@@ -163,9 +168,11 @@ void SphSystem::computeViscousGeometry()
         const bool wallI = extrapolate && type[i] == boundary;
         const bool materialI = type[i] == material;
         Tensor Mi = Tensor::Zero();
+        Tensor Li = Tensor::Zero();
         scalar Si = 0;
         Vector sumI = Vector::Zero();
         scalar weightI = 0;
+        const Vector vi = v[i];
         forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
         {
             const bool real = static_cast<size_t>(j) < nReal;
@@ -174,6 +181,12 @@ void SphSystem::computeViscousGeometry()
             const Vector Frij = F*rij;
             Mi.noalias() -= (volumeOf[j]*Frij)*rij.transpose();
             if (real) M[j].noalias() -= (volumeOf[i]*Frij)*rij.transpose();
+            if (gradient)
+            {
+                const Vector vij = vi - v[j];
+                pair::addVelocityGradient(Li, volumeOf[j], vij, Frij);
+                if (real) pair::addVelocityGradient(L[j], volumeOf[i], vij, Frij);
+            }
             if (viscous)
             {
                 const scalar laplacian = F*r2*r2/(r2 + eta2);
@@ -196,6 +209,7 @@ void SphSystem::computeViscousGeometry()
             }
         });
         M[i] += Mi;
+        if (gradient) L[i] += Li;
         S[i] += Si;
         sum[i] += sumI;
         weight[i] += weightI;
@@ -225,37 +239,45 @@ void SphSystem::computeViscousGeometry()
     }
 }
 
+bool SphSystem::gradientInGeometryPass() const
+{
+    return schemes_.viscous == SphSchemes::Viscous::stressTensor && !schemes_.extrapolateWallVelocity;
+}
+
 void SphSystem::computeStress()
 {
     const size_t nReal = particles_.nReal();
-    velocityGradient_.assign(nReal, Tensor::Zero());
     strainRate_.resize(nReal);
     granularPressure_.resize(nReal);
     viscosity_.resize(nReal);
     tau_.resize(nReal);
     tauOverRho2_.resize(particles_.size());
     compactViscosity_.resize(particles_.size());
-    const Vector* x = particles_.position.data();
-    const Vector* vv = wallVelocity_.data();
-    const scalar* volumeOf = volume_.data();
-    const scalar radius2 = table_.radiusSquared();
-    Tensor* L = velocityGradient_.data();
-
-    // L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij; j's share has V_i and the same product.
-    forEachParticleBySlices(slices_, [&](size_t i)
+    if (!gradientInGeometryPass())
     {
-        Tensor Li = Tensor::Zero();
-        const Vector vi = vv[i];
-        forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+        // L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij, with the walls' extrapolated
+        // velocities; j's share has V_i and the same product.
+        const Vector* x = particles_.position.data();
+        const Vector* vv = wallVelocity_.data();
+        const scalar* volumeOf = volume_.data();
+        const scalar radius2 = table_.radiusSquared();
+        velocityGradient_.assign(nReal, Tensor::Zero());
+        Tensor* L = velocityGradient_.data();
+        forEachParticleBySlices(slices_, [&](size_t i)
         {
-            const Vector gradW = table_.gradientFactor(r2)*rij;
-            const Vector vij = vi - vv[j];
-            pair::addVelocityGradient(Li, volumeOf[j], vij, gradW);
-            if (static_cast<size_t>(j) < nReal) pair::addVelocityGradient(L[j], volumeOf[i], vij, gradW);
+            Tensor Li = Tensor::Zero();
+            const Vector vi = vv[i];
+            forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+            {
+                const Vector gradW = table_.gradientFactor(r2)*rij;
+                const Vector vij = vi - vv[j];
+                pair::addVelocityGradient(Li, volumeOf[j], vij, gradW);
+                if (static_cast<size_t>(j) < nReal) pair::addVelocityGradient(L[j], volumeOf[i], vij, gradW);
+            });
+            L[i] += Li;
         });
-        L[i] += Li;
-    });
-    forEachParticle(nReal, [&](size_t i) { L[i] = L[i]*gradientCorrection_[i]; });
+    }
+    forEachParticle(nReal, [&](size_t i) { velocityGradient_[i] = velocityGradient_[i]*gradientCorrection_[i]; });
     computeViscosity();
     computeStressOverRho2();
 }

@@ -109,7 +109,11 @@ private:
     //- neighbourhood and the extrapolated wall velocities (halo included).
     void computeViscousGeometry();
 
-    //- First pass for the stress tensor: velocity gradient, then viscosity and stress.
+    //- True when the geometry pass also sums the velocity gradient (no extrapolated walls).
+    bool gradientInGeometryPass() const;
+
+    //- The stress tensor: velocity gradient (its own pass with extrapolated
+    //- walls), then viscosity and stress.
     void computeStress();
 
     //- The stress of the treatment at this stage, divided by rho^2, halo included.
