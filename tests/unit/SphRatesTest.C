@@ -1,10 +1,12 @@
 // The rates of gsph::SphSystem (method.md eqs 5-9 with Monaghan artificial
-// viscosity and Fourtakas et al. 2019 density diffusion) against a direct
-// evaluation written here from the equations: every pair i != j within the
-// support, by brute force over all particles, with the analytic kernel. The
-// library visits each pair once through the cell slices; the sums must agree
-// to the kernel table's interpolation error, on a disordered mixture of
-// material and wall particles, on 1 and 2 threads (bit for bit between them).
+// viscosity and Fourtakas et al. 2019 density diffusion) and the strain rate
+// of the stress pass (eqs 13-14 with the Bonet & Lok correction, plain or
+// extrapolated wall velocities) against a direct evaluation written here
+// from the equations: every pair i != j within the support, by brute force
+// over all particles, with the analytic kernel. The library visits each pair
+// once through the cell slices; the sums must agree to the kernel table's
+// interpolation error, on a disordered mixture of material and wall
+// particles, on 1 and 2 threads (bit for bit between them).
 
 #include "boundaries/BoundaryConditions.H"
 #include "equationOfState/TaitEquationOfState.H"
@@ -12,8 +14,12 @@
 #include "kernels/Kernel.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
+#include "rheology/Rheology.H"
 #include "sph/SphSchemes.H"
 #include "sph/SphSystem.H"
+#include "stressTreatment/StressTreatment.H"
+
+#include <Eigen/LU>
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -180,6 +186,108 @@ TEST(SphRates, SymmetricPairLoopMatchesDirectSums)
         walls += one.acceleration.at(id).isZero();
     }
     EXPECT_EQ(walls, 30*3 + 3*17);
+}
+
+//- The strain-rate magnitude |gammaDot| of each particle by id from the
+//  library (Newtonian stress tensor), on the given number of threads.
+std::map<int, scalar> libraryStrainRate(int threads, bool extrapolated)
+{
+    omp_set_num_threads(threads);
+    gsph::SphSchemes schemes;
+    schemes.hFactor = hFactor;
+    schemes.viscous = gsph::SphSchemes::Viscous::stressTensor;
+    schemes.extrapolateWallVelocity = extrapolated;
+    const gsph::Dictionary dict = gsph::Dictionary::readString
+    (
+        "rheology newtonian;\nnewtonianCoeffs { nu 1e-3; }\n", "rheologyProperties"
+    );
+    auto rheology = gsph::Rheology::create(dict);
+    auto treatment = gsph::StressTreatment::create(dict, *rheology, rho0, c0);
+    const ParticleSet particles = mixture();
+    gsph::BoundaryConditions boundaries(gsph::Dictionary::empty("none"), particles);
+    gsph::SphSystem system
+    (
+        particles, schemes, dx, gsph::TaitEquationOfState(rho0, c0, 7), Vector(0, -9.81),
+        std::move(rheology), std::move(treatment), std::move(boundaries)
+    );
+    system.prepare(0, true);
+    system.computeRates();
+    const auto fields = system.derivedFields();
+    const auto& rate = fields.scalars.at("strainRate");
+    std::map<int, scalar> r;
+    for (size_t i = 0; i < system.particles().nReal(); ++i) r[system.particles().id[i]] = rate[i];
+    omp_set_num_threads(2);
+    return r;
+}
+
+//- The same strain rates summed directly: M_i = sum_j V_j (x_j - x_i) (x) gradW
+//  (corrected with M^-1 where det M > 0.5), walls seen with 2 v_w - <v> when
+//  extrapolated (Shepard average over material neighbours), L_i = sum_j V_j
+//  (v_j - v_i) (x) gradW M_i^-1, |gammaDot| = sqrt(D:D/2), D = L + L^T - tr/d I.
+std::map<int, scalar> directStrainRate(bool extrapolated)
+{
+    const ParticleSet p = mixture();
+    const auto kernel = gsph::Kernel::create("wendlandC2", "test");
+    const scalar h = hFactor*dx;
+    const scalar radius2 = std::pow(kernel->support()*h, 2);
+    const size_t n = p.nReal();
+    std::vector<Vector> seen(p.velocity.begin(), p.velocity.begin() + n);
+    if (extrapolated)
+    {
+        for (size_t i = 0; i < n; ++i)
+        {
+            if (p.type[i] != gsph::boundary) continue;
+            Vector sum = Vector::Zero();
+            scalar weight = 0;
+            for (size_t j = 0; j < n; ++j)
+            {
+                const scalar r2 = (p.position[i] - p.position[j]).squaredNorm();
+                if (j == i || r2 >= radius2 || p.type[j] != gsph::material) continue;
+                const scalar w = kernel->value(std::sqrt(r2), h);
+                sum += w*p.velocity[j];
+                weight += w;
+            }
+            if (weight > 0) seen[i] = 2*p.velocity[i] - sum/weight;
+        }
+    }
+    std::map<int, scalar> r;
+    for (size_t i = 0; i < n; ++i)
+    {
+        gsph::Tensor M = gsph::Tensor::Zero();
+        gsph::Tensor L = gsph::Tensor::Zero();
+        for (size_t j = 0; j < n; ++j)
+        {
+            const Vector rij = p.position[i] - p.position[j];
+            if (j == i || rij.squaredNorm() >= radius2) continue;
+            const Vector gradW = kernel->gradient(rij, h);
+            const scalar volume = p.mass[j]/p.density[j];
+            M += volume*(-rij)*gradW.transpose();
+            L += volume*(seen[j] - seen[i])*gradW.transpose();
+        }
+        if (M.determinant() > 0.5) L = L*M.inverse();
+        gsph::Tensor D = L + L.transpose();
+        D.diagonal().array() -= D.trace()/dim;
+        r[p.id[i]] = std::sqrt(0.5*D.squaredNorm());
+    }
+    return r;
+}
+
+TEST(SphRates, StrainRateMatchesDirectSums)
+{
+    for (const bool extrapolated : {false, true})
+    {
+        const auto expected = directStrainRate(extrapolated);
+        const auto one = libraryStrainRate(1, extrapolated);
+        const auto two = libraryStrainRate(2, extrapolated);
+        scalar scale = 0;
+        for (const auto& [id, g] : expected) scale = std::max(scale, g);
+        ASSERT_GT(scale, 1);
+        for (const auto& [id, g] : expected)
+        {
+            EXPECT_NEAR(one.at(id), g, 1e-5*scale) << "particle " << id << (extrapolated ? ", extrapolated walls" : "");
+            EXPECT_EQ(one.at(id), two.at(id)) << "particle " << id;
+        }
+    }
 }
 
 } // namespace
