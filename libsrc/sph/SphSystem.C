@@ -173,7 +173,7 @@ void SphSystem::computeViscousGeometry()
         Vector sumI = Vector::Zero();
         scalar weightI = 0;
         const Vector vi = v[i];
-        forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+        forEachPair(neighbours_, x, radius2, i, [=, &Mi, &Li, &Si, &sumI, &weightI](int j, const Vector& rij, scalar r2)
         {
             const bool real = static_cast<size_t>(j) < nReal;
             const scalar F = table_.gradientFactor(r2);
@@ -267,7 +267,7 @@ void SphSystem::computeStress()
         {
             Tensor Li = Tensor::Zero();
             const Vector vi = vv[i];
-            forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+            forEachPair(neighbours_, x, radius2, i, [=, &Li](int j, const Vector& rij, scalar r2)
             {
                 const Vector gradW = table_.gradientFactor(r2)*rij;
                 const Vector vij = vi - vv[j];
@@ -417,7 +417,7 @@ void SphSystem::computeForces()
         scalar drho = 0;
         scalar muMax = 0;
         Vector acc = Vector::Zero();
-        forEachPair(neighbours_, x, radius2, i, [&](int j, const Vector& rij, scalar r2)
+        forEachPair(neighbours_, x, radius2, i, [=, &drho, &muMax, &acc](int j, const Vector& rij, scalar r2)
         {
             const bool real = static_cast<size_t>(j) < nReal;
             const bool materialJ = type[j] == material;
