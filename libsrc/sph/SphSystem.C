@@ -152,8 +152,11 @@ void SphSystem::computeViscousGeometry()
     laplacianCorrection_.resize(n);
     momentMatrix_.assign(nReal, Tensor::Zero());
     laplacianSum_.assign(nReal, 0);
-    wallSum_.assign(nReal, Vector::Zero());
-    wallWeight_.assign(nReal, 0);
+    if (extrapolate)
+    {
+        wallSum_.assign(nReal, Vector::Zero());
+        wallWeight_.assign(nReal, 0);
+    }
     Tensor* M = momentMatrix_.data();
     scalar* S = laplacianSum_.data();
     Vector* sum = wallSum_.data();
@@ -211,8 +214,11 @@ void SphSystem::computeViscousGeometry()
         M[i] += Mi;
         if (gradient) L[i] += Li;
         S[i] += Si;
-        sum[i] += sumI;
-        weight[i] += weightI;
+        if (extrapolate)
+        {
+            sum[i] += sumI;
+            weight[i] += weightI;
+        }
     });
     forEachParticle(nReal, [&](size_t i)
     {
