@@ -4,7 +4,7 @@
 #include "particles/ParticleType.H"
 #include "sph/SphSystem.H"
 
-#include <algorithm>
+#include <array>
 
 namespace gsph
 {
@@ -16,17 +16,6 @@ const TimeIntegrator::Selector::Add<Verlet> addVerlet("verlet");
 
 //- Key of the Euler-cycle counter in a time directory's state.
 const std::string counterKey = "verletStepsSinceEuler";
-
-//- Index of the extra field called name.
-int extraIndex(const ParticleSet& particles, const std::string& name)
-{
-    const auto found = std::find(particles.extraNames.begin(), particles.extraNames.end(), name);
-    if (found == particles.extraNames.end())
-    {
-        throw FatalError("verlet: the particle set carries no field '" + name + "'");
-    }
-    return static_cast<int>(found - particles.extraNames.begin());
-}
 
 } // namespace
 
@@ -47,13 +36,14 @@ Verlet::Verlet(const Dictionary& coeffs)
 void Verlet::initialise(ParticleSet& particles)
 {
     // Level n-1 starts equal to level n (the first step is an Euler step anyway).
-    const auto names = historyNames();
+    history_.clear();
+    for (const auto& name : historyNames()) history_.push_back(particles.addExtra(name));
     for (int d = 0; d < dim; ++d)
     {
-        auto& field = particles.extra[particles.addExtra(names[d])];
+        auto& field = particles.extra[history_[d]];
         for (size_t i = 0; i < particles.nReal(); ++i) field[i] = particles.velocity[i][d];
     }
-    auto& density0 = particles.extra[particles.addExtra(names[dim])];
+    auto& density0 = particles.extra[history_[dim]];
     for (size_t i = 0; i < particles.nReal(); ++i) density0[i] = particles.density[i];
 }
 
@@ -63,10 +53,10 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
     ParticleSet& p = system.particles();
     const size_t n = p.nReal();
     const BoundaryConditions& bc = system.boundaries();
-    const auto names = historyNames();
-    std::vector<scalar*> velocity0(dim);
-    for (int d = 0; d < dim; ++d) velocity0[d] = p.extra[extraIndex(p, names[d])].data();
-    scalar* density0 = p.extra[extraIndex(p, names[dim])].data();
+    if (history_.empty()) throw FatalError("verlet: step before initialise registered the history fields");
+    std::array<scalar*, dim> velocity0;
+    for (int d = 0; d < dim; ++d) velocity0[d] = p.extra[history_[d]].data();
+    scalar* density0 = p.extra[history_[dim]].data();
     if (system.treatment())
     {
         extra0_.resize(p.extra.size());

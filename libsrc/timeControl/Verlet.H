@@ -48,6 +48,8 @@ public:
 private:
     //- Steps between Euler steps.
     int eulerInterval_;
+    //- Indices of the history fields among the extra fields (velocity components, then density).
+    std::vector<int> history_;
     //- Steps since the last Euler step (0: the next step is one).
     int sinceEuler_ = 0;
     //- Extra state at t^n (for the stress treatment).
