@@ -7,6 +7,7 @@
 // runs it over the threads without two threads adding to one particle.
 
 #include "neighbours/NeighbourList.H"
+#include "neighbours/WallNeighbourList.H"
 
 #include <vector>
 
@@ -41,6 +42,28 @@ GSPH_INLINE_PAIRS inline void forEachPair
         const Vector rij = xi - position[j];
         const scalar r2 = rij.squaredNorm();
         if (r2 < radius2) pair(j, rij, r2);
+    }
+}
+
+//- Call pair(f, r_wf, r2) for every material partner f of wall particle w
+//- within sqrt(radius2), r_wf = x_w - x_f: a gather into w alone.
+template<class PairFunction>
+GSPH_INLINE_PAIRS inline void forEachWallPartner
+(
+    const WallNeighbourList& list,
+    const Vector* position,
+    scalar radius2,
+    size_t w,
+    PairFunction&& pair
+)
+{
+    const Vector xw = position[w];
+    for (const int* k = list.begin(w); k != list.end(w); ++k)
+    {
+        const int f = *k;
+        const Vector rwf = xw - position[f];
+        const scalar r2 = rwf.squaredNorm();
+        if (r2 < radius2) pair(f, rwf, r2);
     }
 }
 

@@ -12,7 +12,7 @@ SphSchemes SphSchemes::read(const Dictionary& dict)
     std::vector<std::string> allowed
     {
         "kernel", "hFactor", "artificialViscosity", "densityDiffusion", "viscousTerm",
-        "clampBoundaryDensity", "wallVelocity", "gradientCorrection", "timeScheme"
+        "clampBoundaryDensity", "wallVelocity", "wallPressure", "gradientCorrection", "timeScheme"
     };
     for (const auto& scheme : TimeIntegrator::Selector::names()) allowed.push_back(scheme + "Coeffs");
     dict.checkKeys(allowed);
@@ -46,6 +46,9 @@ SphSchemes SphSchemes::read(const Dictionary& dict)
     s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", true);
     s.extrapolateWallVelocity =
         dict.getChoiceOrDefault("wallVelocity", std::string("extrapolated"), {"extrapolated", "particle"})
+     == "extrapolated";
+    s.extrapolateWallPressure =
+        dict.getChoiceOrDefault("wallPressure", std::string("dynamic"), {"dynamic", "extrapolated"})
      == "extrapolated";
     return s;
 }

@@ -36,6 +36,11 @@ struct SphSchemes
     //- Viscous terms see wall particles with the extrapolated velocity 2 v_w - <v>
     //- (Adami, Hu & Adams 2012), putting the no-slip plane on the wall surface.
     bool extrapolateWallVelocity = true;
+    //- Wall particles' pressure: their own, from their density (dynamic
+    //- boundaries), or the material's next to them extrapolated with the
+    //- hydrostatic term (Adami, Hu & Adams 2012), which closes the gap that
+    //- dynamic boundaries leave between the wall and the material.
+    bool extrapolateWallPressure = false;
     //- Correct the kernel gradient of the pressure and stress terms by the
     //- symmetric mean of the neighbourhoods' M^-1 (Bonet & Lok 1999), which
     //- makes them exact for linear fields and keeps momentum conserved.

@@ -100,6 +100,10 @@ void SphSystem::rebuildNeighbours()
     if (boundaries_.periodic().any()) boundaries_.periodic().build(particles_, cellSize_);
     cells_.build(particles_.position, particles_.size(), cellSize_);
     neighbours_.build(cells_, particles_.position, particles_.nReal(), cellSize_);
+    if (schemes_.extrapolateWallPressure)
+    {
+        wallNeighbours_.build(neighbours_, particles_.type.data(), particles_.nReal());
+    }
     positionAtBuild_.assign(particles_.position.begin(), particles_.position.begin() + particles_.nReal());
     ++rebuilds_;
 }
@@ -119,6 +123,48 @@ void SphSystem::computePressure()
         pOverRho2_[i] = pressure_[i]/(rho*rho);
         volume_[i] = particles_.mass[i]/rho;
     });
+    if (schemes_.extrapolateWallPressure) extrapolateWallPressure();
+}
+
+void SphSystem::extrapolateWallPressure()
+{
+    const size_t nReal = particles_.nReal();
+    const Vector* x = particles_.position.data();
+    const int* type = particles_.type.data();
+    const scalar* rho = particles_.density.data();
+    const scalar* p = pressure_.data();
+    const scalar radius2 = table_.radiusSquared();
+    const Vector g = gravity_;
+    forEachParticle(nReal, [&](size_t i)
+    {
+        if (type[i] != boundary) return;
+        scalar sum = 0;
+        scalar weight = 0;
+        forEachWallPartner(wallNeighbours_, x, radius2, i, [&](int f, const Vector& rwf, scalar r2)
+        {
+            const scalar w = table_.value(r2);
+            sum += w*(p[f] + rho[f]*g.dot(rwf));
+            weight += w;
+        });
+        // A wall particle out of the material's reach acts on nothing: rest state.
+        pressure_[i] = weight > 0 ? std::max(sum/weight, scalar(0)) : 0;
+        const scalar r = eos_.density(pressure_[i]);
+        particles_.density[i] = r;
+        soundSpeed_[i] = eos_.soundSpeed(r);
+        pOverRho2_[i] = pressure_[i]/(r*r);
+        volume_[i] = particles_.mass[i]/r;
+    });
+    const auto& source = particles_.haloSource();
+    for (size_t k = 0; k < source.size(); ++k)
+    {
+        const size_t copy = nReal + k;
+        if (type[copy] != boundary) continue;
+        particles_.density[copy] = particles_.density[source[k]];
+        pressure_[copy] = pressure_[source[k]];
+        soundSpeed_[copy] = soundSpeed_[source[k]];
+        pOverRho2_[copy] = pOverRho2_[source[k]];
+        volume_[copy] = volume_[source[k]];
+    }
 }
 
 StressInputs SphSystem::stressInputs() const
@@ -500,9 +546,12 @@ void SphSystem::computeForces()
         muMaxOf[i] = std::max(muMaxOf[i], muMax);
         accOf[i] += acc;
     });
+    // Extrapolated walls take their density from the material at every evaluation.
+    const bool wallsExtrapolated = schemes_.extrapolateWallPressure;
     forEachParticle(nReal, [&](size_t i)
     {
         acceleration_[i] = type[i] == material ? Vector(acceleration_[i] + gravity_) : Vector::Zero();
+        if (wallsExtrapolated && type[i] == boundary) densityRate_[i] = 0;
     });
 }
 

@@ -11,6 +11,7 @@
 #include "kernels/KernelTable.H"
 #include "neighbours/CellList.H"
 #include "neighbours/NeighbourList.H"
+#include "neighbours/WallNeighbourList.H"
 #include "particles/ParticleSet.H"
 #include "rheology/Rheology.H"
 #include "sph/SphSchemes.H"
@@ -105,6 +106,11 @@ private:
     //- Per-particle pressure, sound speed, P/rho^2 and volume of every particle (halo included).
     void computePressure();
 
+    //- Wall pressure p_w = sum_f W (p_f + rho_f g.(x_w - x_f)) / sum_f W over the
+    //- material neighbours f (Adami et al. 2012; walls move at constant speed),
+    //- clipped at 0, with the wall density, sound speed and volume from it.
+    void extrapolateWallPressure();
+
     //- The gradient and Laplacian corrections of each
     //- neighbourhood and the extrapolated wall velocities (halo included).
     void computeViscousGeometry();
@@ -171,6 +177,8 @@ private:
     CellList cells_;
     //- The neighbour lists.
     NeighbourList neighbours_;
+    //- Material partners of each wall particle (with wallPressure extrapolated).
+    WallNeighbourList wallNeighbours_;
     //- Where each slice of the neighbour sort starts (the blocks of the symmetric pair loop).
     std::vector<int> slices_;
     //- Positions of the real particles when the lists were built.
