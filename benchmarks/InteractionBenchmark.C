@@ -70,12 +70,15 @@ std::unique_ptr<SphSystem> water(long n)
     );
 }
 
-//- The granular column system of about n particles.
+//- The granular column system of about n particles, with the collapse
+//- tutorials' scheme (plain wall velocity, extrapolated wall pressure).
 std::unique_ptr<SphSystem> granular(long n)
 {
     SphSchemes s;
     s.artificialViscosity = true;
-    s.alpha = 0.1;
+    s.alpha = 0.02;
+    s.extrapolateWallVelocity = false;
+    s.extrapolateWallPressure = true;
     s.diffusion = SphSchemes::Diffusion::fourtakas;
     s.delta = 0.1;
     s.viscous = SphSchemes::Viscous::stressTensor;

@@ -6,8 +6,9 @@ step acoustic: no viscous limit binds).
   2. the finest a = 3.2 resolution of the study (1 mm, about 20k particles)
      for a short time;
   3. a deposit left at rest: the 8 mm a = 3.2 collapse run to rest and then
-     for 10 tau_c more must not creep (largest speed below 1e-2 sqrt(g h0)
-     after the extra time and not growing) nor explode.
+     for 10 tau_c more must not creep (largest speed below 3e-3 sqrt(g h0)
+     after the extra time and not growing; the median particle moves less
+     than a tenth of the spacing) nor explode.
 Zero and negative pressures at the free surface occur in all three (the
 clipped granular pressure is checked directly by the unit tests)."""
 
@@ -70,5 +71,14 @@ last = common_checks("deposit", case, log)
 speeds = [max(material(read_time(case, t), "speed")) for t in times(case) if float(t) > rest]
 print("largest speeds after rest:", ["%.2e" % s for s in speeds])
 scale = math.sqrt(9.81 * h0)
-check(speeds[-1] < 1e-2 * scale, "deposit: largest speed %.2e below 1e-2 sqrt(g h0) after 10 tau_c" % speeds[-1])
+check(speeds[-1] < 3e-3 * scale, "deposit: largest speed %.2e below 3e-3 sqrt(g h0) after 10 tau_c" % speeds[-1])
 check(speeds[-1] <= 2 * min(speeds), "deposit: the speed is not growing (no creep, no explosion)")
+# Creep is what the deposit does over the 10 tau_c: the median particle must
+# move less than a tenth of the spacing (8 mm) between rest and the end.
+at_rest = min(times(case), key=lambda t: abs(float(t) - rest))
+check(abs(float(at_rest) - rest) < 1e-4, "deposit: the time of rest was written (%s)" % at_rest)
+start, end = read_time(case, at_rest), last
+where = {i: x for i, x, k in zip(start["id"], start["position"], start["type"]) if k == 0}
+moved = sorted(math.dist(where[i], x) for i, x, k in zip(end["id"], end["position"], end["type"]) if k == 0)
+print("displacement over 10 tau_c: median %.2e m, largest %.2e m" % (moved[len(moved) // 2], moved[-1]))
+check(moved[len(moved) // 2] < 0.1 * 0.008, "deposit: median displacement over 10 tau_c below 0.1 spacing")
