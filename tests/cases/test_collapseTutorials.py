@@ -4,7 +4,8 @@ granularSPHFoam, surfaceSample (and rsmCompare for a = 3.2). Checks that every
 output exists and is sane: material mass conserved exactly, the front advanced
 beyond l0, the height at the back wall fell, surfaces sampled at every time,
 plots and VTK written; for a = 0.46 the back of the column stays static (the
-largest static wedge of the study) and the surface falls towards the front."""
+largest static wedge of the study) and the surface, sampled in bins of two
+spacings, falls towards the front."""
 
 import os
 
@@ -20,6 +21,12 @@ for name, (spacing, l0, h0) in CASES.items():
     run("particleGen", case)
     log = run("granularSPHFoam", case)
     check("End" in log, name + ": solver ends with End")
+    if name == "a0.46":
+        # The monotonicity check below needs every bin to hold a top particle:
+        # bins of one spacing can miss it (h is known to within a spacing), so
+        # this case samples in bins of two.
+        with open(os.path.join(case, "system", "surfaceSampleDict"), "a") as sample:
+            sample.write("binWidth %g;\n" % (2 * spacing))
     run("surfaceSample", case)
     written = times(case)
     check(len(written) >= 5, name + ": %d time directories written" % len(written))
