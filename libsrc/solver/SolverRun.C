@@ -216,6 +216,13 @@ int SolverRun::run()
         const TimeStepLimits limits = system.limits();
         const scalar stable = std::min(limits.step(control.courant()), control.maxDeltaT());
         binding_ = limits.binding(control.courant());
+        if (binding_ == "viscous" && !warnedViscousLimit_ && !case_.integrator->stableUnderViscousLimit())
+        {
+            std::cout << "Warning: at time " << timeName(t_, 10) << " the viscous limit sets the step, and "
+                      << "timeScheme " << case_.integrator->name() << " is unstable for an explicit "
+                      << "viscous term; use timeScheme predictorCorrector (system/sphSchemes)\n" << std::flush;
+            warnedViscousLimit_ = true;
+        }
         // The floor applies to the stable step, not to a step shortened to hit a write time.
         if (!(stable >= control.minDeltaT()))
         {

@@ -61,6 +61,8 @@ private:
     scalar deltaT_ = 0;
     //- The limit that set it.
     std::string binding_ = "none";
+    //- Whether the log has warned that the viscous limit binds under a scheme unstable for it.
+    bool warnedViscousLimit_ = false;
     //- Written time names, oldest first (for purgeWrite).
     std::vector<std::string> written_;
 };

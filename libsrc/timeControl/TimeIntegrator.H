@@ -36,6 +36,9 @@ public:
     //- Force evaluations per step.
     virtual int evaluationsPerStep() const = 0;
 
+    //- Whether the scheme stays stable when an explicit viscous term sets the step.
+    virtual bool stableUnderViscousLimit() const { return true; }
+
     //- Register any history the scheme carries between steps as extra particle fields.
     virtual void initialise(ParticleSet& particles) {}
 

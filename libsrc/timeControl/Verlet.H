@@ -30,6 +30,9 @@ public:
     //- Force evaluations per step.
     int evaluationsPerStep() const override { return 1; }
 
+    //- No: the leapfrog (v^{n+1} = v^{n-1} + 2 dt F^n) amplifies diffusion modes.
+    bool stableUnderViscousLimit() const override { return false; }
+
     //- Register the fields of level n-1.
     void initialise(ParticleSet& particles) override;
 

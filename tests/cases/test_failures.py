@@ -6,7 +6,10 @@
     fell below minDeltaT; a minDeltaT below every natural step does not stop a
     healthy run (the steps shortened to land on write times are no failure).
 (c) a domain tighter than the column's runout: exit 1, the particle left the
-    domain; without the domain entry the same run goes on."""
+    domain; without the domain entry the same run goes on.
+(d) a viscous-limited step under Verlet (unstable for an explicit viscous
+    term) gets a warning naming predictorCorrector; under the
+    predictor-corrector it does not."""
 
 import math
 import os
@@ -124,6 +127,24 @@ def main():
         rc, out = solve(case)
         check(rc == 0 and out.rstrip().endswith("End"),
               "(c) without the domain entry the run goes on to %s (exit %s)" % (times(case)[-1], rc))
+
+        # (d) a scheme unstable for the limit that sets the step is warned
+        # about: a viscosity cap high enough for the viscous limit to bind,
+        # under Verlet (the tutorial's scheme) and under the predictor-corrector.
+        for scheme, warned in (("verlet", True), ("predictorCorrector", False)):
+            case = copy_case(base, top, "viscousLimit_" + scheme)
+            set_entry(case, "constant/rheologyProperties", "stressTreatment", "viscosityCap")
+            set_entry(case, "constant/rheologyProperties", "etaMax", "500")
+            set_entry(case, "system/sphSchemes", "timeScheme", scheme)
+            set_entry(case, CONTROL, "endTime", "0.01")
+            run("particleGen", case)
+            rc, out = solve(case)
+            # The first step of both runs starts from the same state, where the
+            # viscous limit binds (0.125 h^2 rho/eta_max is 4e-5 s, the acoustic 1e-4 s).
+            check(rc == 0 and out.rstrip().endswith("End"), "(d) %s: the run ends (exit %s)" % (scheme, rc))
+            warning = [l for l in out.splitlines() if l.startswith("Warning:")]
+            check(bool(warning) == warned and (not warned or "predictorCorrector" in warning[0]),
+                  "(d) %s: %s" % (scheme, warning[0] if warning else "no warning"))
 
         print("failures test took %.1f s" % (time.time() - started))
         report_problems()
