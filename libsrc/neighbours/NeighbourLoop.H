@@ -4,10 +4,10 @@
 // r_ij^2, so each pair is met once and a pair function adds its term to i
 // and the matching term to j. Physics code calls it with a small pair
 // function and never touches the cells or lists; forEachParticleBySlices
-// runs it over the threads without two threads adding to one particle.
+// runs it over the threads without two threads adding to one particle. The
+// same loop walks a wall particle's material partners (WallNeighbourList).
 
 #include "neighbours/NeighbourList.H"
-#include "neighbours/WallNeighbourList.H"
 
 #include <vector>
 
@@ -22,13 +22,16 @@
 namespace gsph
 {
 
-//- Call pair(j, rij, r2) for every neighbour j > i of particle i within
-//- sqrt(radius2): over all i, each pair of real particles once. A halo copy
-//- (j >= nReal) takes no share: its source meets i's copy in its own list.
-template<class PairFunction>
+//- Call pair(j, rij, r2) for every partner j that list gives particle i,
+//- within sqrt(radius2). With the Verlet lists (NeighbourList) these are the
+//- neighbours j > i: over all i, each pair of real particles once, and a halo
+//- copy (j >= nReal) takes no share, since its source meets i's copy in its
+//- own list. With a WallNeighbourList they are wall particle i's material
+//- partners, for a gather into i alone.
+template<class List, class PairFunction>
 GSPH_INLINE_PAIRS inline void forEachPair
 (
-    const NeighbourList& list,
+    const List& list,
     const Vector* position,
     scalar radius2,
     size_t i,
@@ -42,28 +45,6 @@ GSPH_INLINE_PAIRS inline void forEachPair
         const Vector rij = xi - position[j];
         const scalar r2 = rij.squaredNorm();
         if (r2 < radius2) pair(j, rij, r2);
-    }
-}
-
-//- Call pair(f, r_wf, r2) for every material partner f of wall particle w
-//- within sqrt(radius2), r_wf = x_w - x_f: a gather into w alone.
-template<class PairFunction>
-GSPH_INLINE_PAIRS inline void forEachWallPartner
-(
-    const WallNeighbourList& list,
-    const Vector* position,
-    scalar radius2,
-    size_t w,
-    PairFunction&& pair
-)
-{
-    const Vector xw = position[w];
-    for (const int* k = list.begin(w); k != list.end(w); ++k)
-    {
-        const int f = *k;
-        const Vector rwf = xw - position[f];
-        const scalar r2 = rwf.squaredNorm();
-        if (r2 < radius2) pair(f, rwf, r2);
     }
 }
 

@@ -115,15 +115,19 @@ void SphSystem::computePressure()
     soundSpeed_.resize(n);
     pOverRho2_.resize(n);
     volume_.resize(n);
+    // Extrapolated walls get all four from the material, just after.
+    const bool wallsExtrapolated = schemes_.extrapolateWallPressure;
+    const int* type = particles_.type.data();
     forEachParticle(n, [&](size_t i)
     {
+        if (wallsExtrapolated && type[i] == boundary) return;
         const scalar rho = particles_.density[i];
         pressure_[i] = eos_.pressure(rho);
         soundSpeed_[i] = eos_.soundSpeed(rho);
         pOverRho2_[i] = pressure_[i]/(rho*rho);
         volume_[i] = particles_.mass[i]/rho;
     });
-    if (schemes_.extrapolateWallPressure) extrapolateWallPressure();
+    if (wallsExtrapolated) extrapolateWallPressure();
 }
 
 void SphSystem::extrapolateWallPressure()
@@ -140,7 +144,7 @@ void SphSystem::extrapolateWallPressure()
         if (type[i] != boundary) return;
         scalar sum = 0;
         scalar weight = 0;
-        forEachWallPartner(wallNeighbours_, x, radius2, i, [&](int f, const Vector& rwf, scalar r2)
+        forEachPair(wallNeighbours_, x, radius2, i, [&](int f, const Vector& rwf, scalar r2)
         {
             const scalar w = table_.value(r2);
             sum += w*(p[f] + rho[f]*g.dot(rwf));

@@ -103,7 +103,8 @@ public:
     size_t pairCount() const { return neighbours_.size(); }
 
 private:
-    //- Per-particle pressure, sound speed, P/rho^2 and volume of every particle (halo included).
+    //- Per-particle pressure, sound speed, P/rho^2 and volume of every particle (halo
+    //- included), from its density or, for extrapolated walls, from the material.
     void computePressure();
 
     //- Wall pressure p_w = sum_f W (p_f + rho_f g.(x_w - x_f)) / sum_f W over the
