@@ -4,6 +4,7 @@
 #include "particles/ParticleType.H"
 #include "sph/SphSystem.H"
 
+#include <algorithm>
 #include <array>
 
 namespace gsph
@@ -37,6 +38,27 @@ void Verlet::initialise(ParticleSet& particles)
 {
     // Level n-1 starts equal to level n (the first step is an Euler step anyway).
     history_.clear();
+    carried_.clear();
+    carriedHistory_.clear();
+    // The fields present are the treatment's state, unless a Verlet scheme
+    // registered its history on these particles before.
+    const std::vector<std::string> present = particles.extraNames;
+    const auto isHistory = [&](const std::string& name)
+    {
+        const auto& own = historyNames();
+        if (std::find(own.begin(), own.end(), name) != own.end()) return true;
+        return std::any_of(present.begin(), present.end(), [&](const std::string& other)
+        {
+            return historyName(other) == name;
+        });
+    };
+    for (size_t k = 0; k < present.size(); ++k)
+    {
+        if (isHistory(present[k])) continue;
+        carried_.push_back(static_cast<int>(k));
+        carriedHistory_.push_back(particles.addExtra(historyName(particles.extraNames[k])));
+        particles.extra[carriedHistory_.back()] = particles.extra[k];
+    }
     for (const auto& name : historyNames()) history_.push_back(particles.addExtra(name));
     for (int d = 0; d < dim; ++d)
     {
@@ -57,15 +79,17 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
     std::array<scalar*, dim> velocity0;
     for (int d = 0; d < dim; ++d) velocity0[d] = p.extra[history_[d]].data();
     scalar* density0 = p.extra[history_[dim]].data();
-    if (system.treatment())
-    {
-        extra0_.resize(p.extra.size());
-        for (size_t k = 0; k < p.extra.size(); ++k) extra0_[k].assign(p.extra[k].begin(), p.extra[k].end());
-    }
-
     // An Euler step restarts from level n alone; the others leap from n-1.
     const bool euler = sinceEuler_ == 0;
     const scalar leap = euler ? dt : 2*dt;
+    leapStart_.resize(p.extra.size());
+    for (size_t c = 0; c < carried_.size(); ++c)
+    {
+        auto& now = p.extra[carried_[c]];
+        auto& old = p.extra[carriedHistory_[c]];
+        leapStart_[carried_[c]] = euler ? now : old;
+        old = now;
+    }
     const auto& G = system.densityRate();
     const auto& F = system.acceleration();
     #pragma omp parallel for schedule(static)
@@ -92,7 +116,7 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
             p.velocity[i] = bc.groupVelocity(p.group[i], t + dt);
         }
     }
-    if (system.treatment()) system.advanceStress(extra0_, dt);
+    if (!carried_.empty()) system.advanceStress(leapStart_, leap);
     system.clampBoundaryDensity();
     sinceEuler_ = (sinceEuler_ + 1) % eulerInterval_;
 }

@@ -5,9 +5,13 @@
 //   v^{n+1} = v^{n-1} + 2 dt F^n,  rho^{n+1} = rho^{n-1} + 2 dt D^n,
 // and every eulerInterval steps an Euler step (v^{n+1} = v^n + dt F^n,
 // rho^{n+1} = rho^n + dt D^n) that couples the even and odd sequences again.
+// A stress treatment's carried state (the stress of stressRelaxation and
+// elastoPlastic) leaps the same way, tau^{n+1} from tau^{n-1} over 2 dt: a
+// stress stepped by Euler from tau^n beside the leaping velocity feeds the
+// leapfrog's odd-even mode, which an undamped elastic stress lets grow.
 // The level n-1 is carried as extra particle fields (velocity0X, ...,
-// density0), so it follows reordering and is written with each time, and a
-// resumed run continues exactly.
+// density0, stressXX0, ...), so it follows reordering and is written with
+// each time, and a resumed run continues exactly.
 
 #include "timeControl/TimeIntegrator.H"
 
@@ -33,7 +37,7 @@ public:
     //- No: the leapfrog (v^{n+1} = v^{n-1} + 2 dt F^n) amplifies diffusion modes.
     bool stableUnderViscousLimit() const override { return false; }
 
-    //- Register the fields of level n-1.
+    //- Register the fields of level n-1 (for the extra fields already present too: the treatment's state).
     void initialise(ParticleSet& particles) override;
 
     //- Advance from t by dt; the system's rates must be those at t.
@@ -45,8 +49,11 @@ public:
     //- Resume the Euler cycle; without history the next step is an Euler step.
     void restore(const std::map<std::string, scalar>& state, bool historyFound) override;
 
-    //- Names of the extra fields holding level n-1 (velocity components, then density).
+    //- Names of the extra fields holding level n-1 of velocity and density (velocity components, then density).
     static std::vector<std::string> historyNames();
+
+    //- Name of the extra field holding level n-1 of the carried field called name.
+    static std::string historyName(const std::string& name) { return name + "0"; }
 
 private:
     //- Steps between Euler steps.
@@ -55,8 +62,12 @@ private:
     std::vector<int> history_;
     //- Steps since the last Euler step (0: the next step is one).
     int sinceEuler_ = 0;
-    //- Extra state at t^n (for the stress treatment).
-    std::vector<std::vector<scalar>> extra0_;
+    //- Indices of the carried extra fields (the treatment's state) that leap with the velocity.
+    std::vector<int> carried_;
+    //- Indices of their level n-1 fields, in the same order.
+    std::vector<int> carriedHistory_;
+    //- The level each carried field leaps from (n on an Euler step, else n-1), at its own index.
+    std::vector<std::vector<scalar>> leapStart_;
 };
 
 } // namespace gsph
