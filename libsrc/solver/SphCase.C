@@ -80,11 +80,11 @@ SphCase SphCase::read(const std::filesystem::path& caseDir)
     if (schemes.viscous != SphSchemes::Viscous::none)
     {
         const Dictionary rheologyDict = readDict(caseDir, "constant/rheologyProperties");
-        rheologyDict.checkKeys
-        ({
-            "rheology", "stressTreatment", "newtonianCoeffs", "muICoeffs",
-            "muIRegularisedCoeffs", "viscosityCapCoeffs", "stressRelaxationCoeffs"
-        });
+        // The two choices and a coefficient block for every model either can name.
+        std::vector<std::string> keys{"rheology", "stressTreatment"};
+        for (const auto& n : Rheology::Selector::names()) keys.push_back(n + "Coeffs");
+        for (const auto& n : StressTreatment::Selector::names()) keys.push_back(n + "Coeffs");
+        rheologyDict.checkKeys(keys);
         rheology = Rheology::create(rheologyDict);
         if (schemes.viscous == SphSchemes::Viscous::stressTensor)
         {

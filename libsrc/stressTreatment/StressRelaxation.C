@@ -114,8 +114,7 @@ void StressRelaxation::advance
             G_*deviatoricStrainRate(L) + spin*tau0 - tau0*spin;
 
         // Exact integral of the Maxwell decay rate lambda = G/eta over dt.
-        const scalar eta = in.viscosity[i];
-        const scalar lambda = eta > 0 ? G_/eta : std::numeric_limits<scalar>::infinity();
+        const scalar lambda = relaxationRate(in.viscosity[i]);
         const scalar x = lambda*dt;
         const scalar decay = std::exp(-x);
         const scalar weight = x > 1e-12 ? -std::expm1(-x)/lambda : dt;
@@ -132,6 +131,11 @@ void StressRelaxation::advance
         int k = first;
         for (const auto& [a, b] : comps) particles.extra[k++][i] = tau(a, b);
     }
+}
+
+scalar StressRelaxation::relaxationRate(scalar eta) const
+{
+    return eta > 0 ? G_/eta : std::numeric_limits<scalar>::infinity();
 }
 
 scalar StressRelaxation::viscousTimeStep

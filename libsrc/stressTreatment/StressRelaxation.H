@@ -3,9 +3,12 @@
 // stress eta gammaDot' with the Maxwell time eta/G (an elasto-visco-plastic
 // regularisation), integrated exactly over the step, with the Jaumann rotation
 // and the plastic limit |tau| <= mu(I) p. Where eta is small the stress is the
-// mu(I) stress; where eta is enormous (static zones) the material is an
-// elastic solid of shear modulus G, which holds its shape without creep and
-// without a viscous step limit.
+// mu(I) stress; where eta is enormous the material is an elastic solid of
+// shear modulus G, without a viscous step limit. In a static zone of SPH the
+// strain-rate magnitude is never zero but the particle noise's (about 0.05 1/s
+// in a deposit at rest), so eta = mu p / |gammaDot| stays finite and the
+// stress relaxes below the yield limit: the deposit creeps slowly (about
+// 1e-3 m/s at 4 mm). elastoPlastic removes that relaxation.
 
 #include "stressTreatment/StressTreatment.H"
 
@@ -68,6 +71,10 @@ public:
 
     //- Shear modulus.
     scalar G() const { return G_; }
+
+protected:
+    //- Maxwell relaxation rate of the stress, G/eta (infinite where eta = 0).
+    virtual scalar relaxationRate(scalar eta) const;
 
 private:
     //- Shear modulus (Pa).

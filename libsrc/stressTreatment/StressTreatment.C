@@ -20,10 +20,12 @@ std::unique_ptr<StressTreatment> StressTreatment::create
     {
         if (rheology.frictional())
         {
+            std::string valid;
+            for (const auto& n : Selector::names()) valid += (valid.empty() ? "" : " ") + n;
             throw FatalError
             (
                 "the frictional rheology '" + rheology.name() + "' needs an explicit "
-                "'stressTreatment' (valid choices: viscosityCap stressRelaxation)",
+                "'stressTreatment' (valid choices: " + valid + ")",
                 dict.fileName()
             );
         }
@@ -52,6 +54,16 @@ std::unique_ptr<StressTreatment> StressTreatment::create
         (
             "rheology '" + rheology.name() + "' has an unbounded viscosity at rest; "
             "set etaMax in " + coeffs + " or choose stressTreatment stressRelaxation",
+            dict.where("stressTreatment")
+        );
+    }
+    if (treatment->needsFrictionalRheology() && !rheology.frictional())
+    {
+        throw FatalError
+        (
+            "stressTreatment '" + name + "' limits the stress by the yield stress mu p, "
+            "which rheology '" + rheology.name() + "' does not have (choose a frictional "
+            "rheology, or stressRelaxation)",
             dict.where("stressTreatment")
         );
     }

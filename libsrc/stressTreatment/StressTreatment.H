@@ -86,6 +86,9 @@ public:
     //- True if the stress stays finite where the rheology's viscosity is infinite.
     virtual bool boundsViscosity() const = 0;
 
+    //- True if the treatment needs the yield stress mu p of a frictional rheology.
+    virtual bool needsFrictionalRheology() const { return false; }
+
     //- Extra squared wave speed the treatment adds to the sound speed (e.g. shear waves).
     virtual scalar extraWaveSpeedSquared(scalar rho) const { return 0; }
 

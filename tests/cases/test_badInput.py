@@ -281,8 +281,8 @@ def defects():
                lambda c: append(c, CONTROL, "/* a comment that never ends\nmaxDeltaT 1e-3;\n"),
                CONTROL, None, ["comment"]))
     add(Defect("rheologyProperties: unterminated comment", S,
-               lambda c: replace(c, RHEO, "stressTreatment stressRelaxation;",
-                                 "/* stressTreatment viscosityCap;\nstressTreatment stressRelaxation;"),
+               lambda c: replace(c, RHEO, "stressTreatment elastoPlastic;",
+                                 "/* stressTreatment viscosityCap;\nstressTreatment elastoPlastic;"),
                RHEO, None, ["comment"]))
     add(Defect("boundaryProperties: missing semicolon", S,
                lambda c: replace_line(c, BOUND, "motion  fixed", "        motion  fixed"),
@@ -403,7 +403,7 @@ def defects():
                RHEO, "rheology", ["muX", "muIRegularised", "muI", "newtonian"]))
     add(Defect("rheologyProperties: stressTreatment unknown", S,
                lambda c: set_value(c, RHEO, "stressTreatment", "stressMagic"),
-               RHEO, "stressTreatment", ["stressMagic", "stressRelaxation", "viscosityCap"]))
+               RHEO, "stressTreatment", ["stressMagic", "elastoPlastic", "stressRelaxation", "viscosityCap"]))
     add(Defect("rheologyProperties: inertialNumberDensity unknown", S,
                lambda c: set_value(c, RHEO, "inertialNumberDensity", "solid"),
                RHEO, "inertialNumberDensity", ["grain", "bulk"]))

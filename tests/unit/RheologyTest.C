@@ -12,6 +12,7 @@
 #include "rheology/MuIRegularised.H"
 #include "rheology/Newtonian.H"
 #include "rheology/Rheology.H"
+#include "stressTreatment/ElastoPlastic.H"
 #include "stressTreatment/StressRelaxation.H"
 #include "stressTreatment/StressTreatment.H"
 #include "stressTreatment/ViscosityCap.H"
@@ -371,9 +372,11 @@ TEST(StressTreatment, UnboundedMuINeedsEtaMax)
     // Stress relaxation bounds the stress itself.
     const std::string relaxed = muIText("stressTreatment stressRelaxation; stressRelaxationCoeffs { }");
     EXPECT_NO_THROW(treatmentFor(relaxed, *r));
+    const std::string plastic = muIText("stressTreatment elastoPlastic; elastoPlasticCoeffs { }");
+    EXPECT_NO_THROW(treatmentFor(plastic, *r));
     // Unknown treatment lists the valid ones; a missing coefficient block is named.
     expectError([&] { treatmentFor(muIText("stressTreatment capIt; capItCoeffs { }"), *r); },
-                {"capIt", "viscosityCap", "stressRelaxation"});
+                {"capIt", "viscosityCap", "stressRelaxation", "elastoPlastic"});
     expectError([&] { treatmentFor(muIText("stressTreatment viscosityCap;"), *r); },
                 {"viscosityCapCoeffs"});
 }
@@ -514,6 +517,124 @@ TEST(StressTreatment, StressRelaxationRespectsThePlasticLimit)
         t->advance(particles, extraAtStart, in, *r, 1e-5);
         EXPECT_EQ(particles.extra, once);
     }
+}
+
+//- A treatment of the regularised law built from its name and coefficient text.
+struct CarriedStress
+{
+    //- Build rheology and treatment from rheologyProperties text.
+    explicit CarriedStress(const std::string& treatmentText)
+    :
+        rheology(build(regularisedText("grain", treatmentText))),
+        treatment(treatmentFor(regularisedText("grain", treatmentText), *rheology))
+    {
+        particles.resize(1);
+        particles.density[0] = 1550;
+        treatment->initialise(particles);
+    }
+
+    //- One step of dt under velocity gradient L at pressure p, from the current stress.
+    Tensor step(const Tensor& L, scalar p, scalar dt)
+    {
+        std::vector<Tensor> Ls{L}, tau(1);
+        std::vector<scalar> gd{StressTreatment::magnitude(StressTreatment::deviatoricStrainRate(L))};
+        std::vector<scalar> ps{p}, eta{rheology->viscosity(gd[0], p, 1550)};
+        const StressInputs in{Ls, gd, ps, eta, 1};
+        const auto start = particles.extra;
+        treatment->advance(particles, start, in, *rheology, dt);
+        treatment->stress(particles, in, *rheology, tau);
+        return tau[0];
+    }
+
+    //- The regularised mu(I) law.
+    std::unique_ptr<Rheology> rheology;
+    //- The treatment under test.
+    std::unique_ptr<StressTreatment> treatment;
+    //- One particle carrying the stress.
+    ParticleSet particles;
+};
+
+// The creep of a deposit at rest (the README's deposit row): below yield, a
+// static zone's strain rate is the particles' vibration, zero on average. The
+// elastic-plastic stress is then exactly the elastic sum tau_0 + G sum
+// gammaDot'_k dt (symmetric gradients: no spin), which oscillates about
+// tau_0 and is tau_0 again after whole periods, while the Maxwell stress of
+// stressRelaxation relaxes at the rate G |gammaDot|/(mu p) that the vibration
+// sets and loses most of it: the shear that held the deposit.
+TEST(StressTreatment, ElastoPlasticHoldsStressBelowYieldUnderVibration)
+{
+    const scalar p = 300;          // about 2 cm deep in the deposit
+    const scalar amplitude = 0.05; // 1/s, the strain-rate noise of a 4 mm deposit at rest
+    const scalar dt = 2.5e-5;      // the tutorial's acoustic step
+    const int perPeriod = 100;     // a 400 Hz vibration
+    const int steps = 200*perPeriod;
+    CarriedStress plastic("stressTreatment elastoPlastic; elastoPlasticCoeffs { shearModulusFraction 0.5; }");
+    CarriedStress maxwell("stressTreatment stressRelaxation; stressRelaxationCoeffs { shearModulusFraction 0.5; }");
+    EXPECT_EQ(plastic.treatment->name(), "elastoPlastic");
+    const scalar G = dynamic_cast<const gsph::StressRelaxation&>(*plastic.treatment).G();
+    const scalar limit = plastic.rheology->friction(0, p)*p;
+
+    // Load both to half the yield stress in simple shear (one elastic step).
+    Tensor shear = Tensor::Zero();
+    shear(0, 1) = shear(1, 0) = 0.25*limit/(G*1e-3);
+    const Tensor loaded = plastic.step(shear, p, 1e-3);
+    EXPECT_LT(std::abs(StressTreatment::magnitude(loaded) - 0.5*limit), 1e-9*limit);
+    maxwell.step(shear, p, 1e-3);
+
+    std::mt19937 random(5);
+    Tensor pattern = randomGradient(random, 1);
+    pattern = (0.5*(pattern + pattern.transpose())).eval();
+    pattern *= amplitude/StressTreatment::magnitude(StressTreatment::deviatoricStrainRate(pattern));
+    Tensor elastic = loaded, tauPlastic, tauMaxwell;
+    scalar largest = 0;
+    for (int k = 0; k < steps; ++k)
+    {
+        const Tensor L = std::cos(2*M_PI*(k + 0.5)/perPeriod)*pattern;
+        elastic += G*dt*StressTreatment::deviatoricStrainRate(L);
+        tauPlastic = plastic.step(L, p, dt);
+        tauMaxwell = maxwell.step(L, p, dt);
+        largest = std::max(largest, StressTreatment::magnitude(elastic));
+    }
+    ASSERT_LT(largest, limit) << "the vibration alone must stay below yield";
+    EXPECT_LT((tauPlastic - elastic).norm(), 1e-9*limit);
+    EXPECT_LT((tauPlastic - loaded).norm(), 1e-6*limit);
+    EXPECT_LT(StressTreatment::magnitude(tauMaxwell), 0.1*StressTreatment::magnitude(loaded));
+}
+
+// Beyond yield the trial stress is returned radially: the size is mu(I) p and
+// the direction is the trial's; the stress is exactly the elastic increment
+// below yield (one step from zero).
+TEST(StressTreatment, ElastoPlasticReturnsToTheYieldSurface)
+{
+    CarriedStress plastic("stressTreatment elastoPlastic; elastoPlasticCoeffs { shearModulusFraction 0.5; }");
+    const scalar G = dynamic_cast<const gsph::StressRelaxation&>(*plastic.treatment).G();
+    const scalar p = 500;
+    Tensor L = Tensor::Zero();
+    L(0, 0) = 3;
+    L(1, 1) = -3;
+    L(0, 1) = L(1, 0) = 2;   // symmetric: no spin
+    const Tensor direction = StressTreatment::deviatoricStrainRate(L);
+    const scalar gd = StressTreatment::magnitude(direction);
+
+    const scalar small = 1e-3*plastic.rheology->friction(gd, p)*p/(G*gd);
+    const Tensor below = plastic.step(L, p, small);
+    EXPECT_LT((below - G*small*direction).norm(), 1e-9*below.norm());
+
+    plastic.particles.extra.assign(plastic.particles.extra.size(), std::vector<scalar>(1, 0.0));
+    const Tensor beyond = plastic.step(L, p, 1e-3);   // trial G gd dt = 1e5 Pa >> mu p
+    const scalar limit = plastic.rheology->friction(gd, p)*p;
+    EXPECT_NEAR(StressTreatment::magnitude(beyond), limit, 1e-9*limit);
+    EXPECT_LT((beyond/limit - direction/gd).norm(), 1e-9);
+}
+
+// elastoPlastic takes its yield stress from a frictional rheology: with a
+// Newtonian fluid it is a clear error naming both.
+TEST(StressTreatment, ElastoPlasticNeedsAFrictionalRheology)
+{
+    const std::string newtonian = rheologyText("newtonian", "nu 1e-3;",
+                                               "stressTreatment elastoPlastic; elastoPlasticCoeffs { }");
+    const auto r = build(newtonian);
+    expectError([&] { treatmentFor(newtonian, *r); }, {"elastoPlastic", "newtonian", "stressRelaxation"});
 }
 
 // Far from the plastic limit and over many Maxwell times eta/G, the relaxed

@@ -1,0 +1,18 @@
+#include "stressTreatment/ElastoPlastic.H"
+
+namespace gsph
+{
+
+namespace
+{
+
+const StressTreatment::Selector::Add<ElastoPlastic> addElastoPlastic("elastoPlastic");
+
+} // namespace
+
+ElastoPlastic::ElastoPlastic(const Dictionary& coeffs, scalar rho0, scalar c0)
+:
+    StressRelaxation(coeffs, rho0, c0)
+{}
+
+} // namespace gsph
