@@ -87,8 +87,8 @@ std::unique_ptr<SphSystem> granular(long n)
         "rheology muIRegularised;\n"
         "muIRegularisedCoeffs { d 1.15e-3; rhoS 2500; phi 0.62; I0 0.279; thetaS 20.9;"
         " theta2 32.76; alphaR 1e-6; inertialNumberDensity grain; }\n"
-        "stressTreatment stressRelaxation;\n"
-        "stressRelaxationCoeffs { shearModulusFraction 0.5; }\n",
+        "stressTreatment elastoPlastic;\n"
+        "elastoPlasticCoeffs { shearModulusFraction 0.5; }\n",
         "benchmark"
     );
     auto rheology = Rheology::create(dict);

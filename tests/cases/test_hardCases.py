@@ -1,14 +1,17 @@
 """The hard cases of verification.md: each must finish without NaN, without a
 particle leaving the domain, with the mass conserved exactly, and with a
-usable step under the study's alpha_r = 1e-6 1/s (stressRelaxation keeps the
+usable step under the study's alpha_r = 1e-6 1/s (elastoPlastic keeps the
 step acoustic: no viscous limit binds).
   1. a tall column, a = 10 (l0 = 0.02 m, h0 = 0.2 m) at the tutorial's 4 mm;
   2. the finest a = 3.2 resolution of the study (1 mm, about 20k particles)
      for a short time;
-  3. a deposit left at rest: the 8 mm a = 3.2 collapse run to rest and then
-     for 10 tau_c more must not creep (largest speed below 3e-3 sqrt(g h0)
-     after the extra time and not growing; the median particle moves less
-     than a tenth of the spacing) nor explode.
+  3. a deposit left at rest: the a = 3.2 collapse at the tutorial's 4 mm run
+     to rest and then for 10 tau_c more must not creep nor explode: after the
+     10 tau_c the largest speed is below 1e-3 sqrt(g h0) (verification.md) and
+     has not grown, the median speed is below 5e-5 sqrt(g h0) (the bulk is
+     still: the Maxwell stress of stressRelaxation, whose relaxation the
+     particle noise drives, leaves it at 1.1e-4 and creeping), and the median
+     particle moves less than 0.05 spacing.
 Zero and negative pressures at the free surface occur in all three (the
 clipped granular pressure is checked directly by the unit tests)."""
 
@@ -55,8 +58,9 @@ check(len(last["mass"]) > 10000, "1 mm: %d particles (a 53 x 169 material lattic
 # 3. a deposit left at rest for 10 tau_c
 h0 = 0.1696
 tau_c = math.sqrt(h0 / 9.81)
+spacing = 0.004
 case = temporary_case("granularDamBreak/a3.2", "deposit")
-set_entry(case, "system/particleGenDict", "spacing", "0.008")
+set_entry(case, "system/particleGenDict", "spacing", str(spacing))
 set_entry(case, "system/controlDict", "writeVtk", "no")
 run("particleGen", case)
 log = run("granularSPHFoam", case, threads=2)
@@ -68,17 +72,20 @@ text = open(case + "/system/controlDict").read()
 open(case + "/system/controlDict", "w").write(re.sub(r"runUntilRest\s*\{[^}]*\}", "", text))
 log = run("granularSPHFoam", case, threads=2)
 last = common_checks("deposit", case, log)
-speeds = [max(material(read_time(case, t), "speed")) for t in times(case) if float(t) > rest]
-print("largest speeds after rest:", ["%.2e" % s for s in speeds])
+after = [t for t in times(case) if float(t) > rest - 1e-4]
+speeds = [max(material(read_time(case, t), "speed")) for t in after]
 scale = math.sqrt(9.81 * h0)
-check(speeds[-1] < 3e-3 * scale, "deposit: largest speed %.2e below 3e-3 sqrt(g h0) after 10 tau_c" % speeds[-1])
-check(speeds[-1] <= 2 * min(speeds), "deposit: the speed is not growing (no creep, no explosion)")
+print("largest speeds from rest on (units of 1e-3 sqrt(g h0)):", ["%.2f" % (s / scale / 1e-3) for s in speeds])
+check(speeds[-1] < 1e-3 * scale, "deposit: largest speed %.2e below 1e-3 sqrt(g h0) after 10 tau_c" % speeds[-1])
+check(speeds[-1] <= speeds[0], "deposit: the largest speed has not grown since rest (no creep, no explosion)")
+bulk = sorted(material(last, "speed"))[len(material(last, "speed")) // 2]
+check(bulk < 5e-5 * scale, "deposit: median speed %.2e below 5e-5 sqrt(g h0) after 10 tau_c" % bulk)
 # Creep is what the deposit does over the 10 tau_c: the median particle must
-# move less than a tenth of the spacing (8 mm) between rest and the end.
-at_rest = min(times(case), key=lambda t: abs(float(t) - rest))
+# move less than 0.05 spacing between rest and the end.
+at_rest = after[0]
 check(abs(float(at_rest) - rest) < 1e-4, "deposit: the time of rest was written (%s)" % at_rest)
 start, end = read_time(case, at_rest), last
 where = {i: x for i, x, k in zip(start["id"], start["position"], start["type"]) if k == 0}
 moved = sorted(math.dist(where[i], x) for i, x, k in zip(end["id"], end["position"], end["type"]) if k == 0)
 print("displacement over 10 tau_c: median %.2e m, largest %.2e m" % (moved[len(moved) // 2], moved[-1]))
-check(moved[len(moved) // 2] < 0.1 * 0.008, "deposit: median displacement over 10 tau_c below 0.1 spacing")
+check(moved[len(moved) // 2] < 0.05 * spacing, "deposit: median displacement over 10 tau_c below 0.05 spacing")

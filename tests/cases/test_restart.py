@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Restart: a run to T in one go and a run to T/2 resumed to T (startFrom
 latestTime) write identical time directories, bit for bit (binary writeFormat);
-the resumed run says it started from T/2.  This holds for the predictor-
-corrector (granular a = 3.2 collapse) and for the Verlet scheme (water dam
-break), whose level n-1 and Euler cycle are written with every time.  startFrom startTime with the startTime
+the resumed run says it started from T/2.  This holds for the Verlet scheme
+with a carried stress (granular a = 3.2 collapse, elastoPlastic: the stress
+leaps with the velocity) and without (water dam break), whose level n-1 and
+Euler cycle are written with every time.  startFrom startTime with the startTime
 of a written time resumes from that time and again ends bit for bit identical;
 startFrom startTime with a time that was not written is a fatal error."""
 
@@ -56,6 +57,9 @@ def main():
         check("Starting from time 0:" in out, "the uninterrupted run starts from time 0")
         check(times(full) == ["0", "0.01", "0.02", "0.03", T],
               "the uninterrupted run wrote 0 0.01 0.02 0.03 %s (%s)" % (T, " ".join(times(full))))
+        fields = os.listdir(os.path.join(full, HALF))
+        check("stressXY0" in fields and "velocity0X" in fields,
+              "time %s holds the Verlet history of the stress and the velocity (stressXY0, velocity0X)" % HALF)
 
         # To T/2, then resumed to T.
         resumed = copy_case(base, top, "resumed")
