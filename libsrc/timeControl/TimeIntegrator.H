@@ -39,7 +39,8 @@ public:
     //- Whether the scheme stays stable when an explicit viscous term sets the step.
     virtual bool stableUnderViscousLimit() const { return true; }
 
-    //- Register any history the scheme carries between steps as extra particle fields.
+    //- Register any history the scheme carries between steps as extra particle
+    //- fields; called once the system has registered the treatment's fields.
     virtual void initialise(ParticleSet& particles) {}
 
     //- Advance from t by dt; the system's rates must be those at t (after prepare and computeRates).

@@ -82,12 +82,21 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
     // An Euler step restarts from level n alone; the others leap from n-1.
     const bool euler = sinceEuler_ == 0;
     const scalar leap = euler ? dt : 2*dt;
+    if (p.extra.size() != history_.size() + 2*carried_.size())
+    {
+        throw FatalError
+        (
+            "verlet: extra particle fields were registered after the scheme's initialise "
+            "(a carried field would not leap)"
+        );
+    }
     leapStart_.resize(p.extra.size());
     for (size_t c = 0; c < carried_.size(); ++c)
     {
         auto& now = p.extra[carried_[c]];
         auto& old = p.extra[carriedHistory_[c]];
-        leapStart_[carried_[c]] = euler ? now : old;
+        if (euler) leapStart_[carried_[c]] = now;
+        else std::swap(leapStart_[carried_[c]], old);
         old = now;
     }
     const auto& G = system.densityRate();

@@ -6,9 +6,11 @@
 // and every eulerInterval steps an Euler step (v^{n+1} = v^n + dt F^n,
 // rho^{n+1} = rho^n + dt D^n) that couples the even and odd sequences again.
 // A stress treatment's carried state (the stress of stressRelaxation and
-// elastoPlastic) leaps the same way, tau^{n+1} from tau^{n-1} over 2 dt: a
-// stress stepped by Euler from tau^n beside the leaping velocity feeds the
-// leapfrog's odd-even mode, which an undamped elastic stress lets grow.
+// elastoPlastic) leaps the same way, tau^{n+1} from tau^{n-1} over 2 dt with
+// the rate at n (its Jaumann rotation taken at n-1, the level it starts
+// from: first order, like the Euler steps): a stress stepped by Euler from
+// tau^n beside the leaping velocity feeds the leapfrog's odd-even mode,
+// which an undamped elastic stress lets grow.
 // The level n-1 is carried as extra particle fields (velocity0X, ...,
 // density0, stressXX0, ...), so it follows reordering and is written with
 // each time, and a resumed run continues exactly.
@@ -37,7 +39,8 @@ public:
     //- No: the leapfrog (v^{n+1} = v^{n-1} + 2 dt F^n) amplifies diffusion modes.
     bool stableUnderViscousLimit() const override { return false; }
 
-    //- Register the fields of level n-1 (for the extra fields already present too: the treatment's state).
+    //- Register the fields of level n-1; the extra fields already present (the
+    //- treatment's state, registered when the system was built) leap too.
     void initialise(ParticleSet& particles) override;
 
     //- Advance from t by dt; the system's rates must be those at t.

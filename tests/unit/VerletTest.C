@@ -11,9 +11,16 @@
 //    through reordering: after a step, velocity0 and density0 of a particle
 //    are its velocity and density before the step, exactly;
 //  - state() and restore() carry the Euler cycle to a resumed run, which then
-//    follows the uninterrupted run bit for bit.
+//    follows the uninterrupted run bit for bit;
+//  - a treatment's carried stress leaps with the velocity: a step's stress is
+//    the treatment's advance from level n-1 over 2 dt (from n over dt on an
+//    Euler step), and its level n-1 follows the particles like the others.
 
 #include "timeControl/Verlet.H"
+
+#include "rheology/Rheology.H"
+#include "stressTreatment/StressRelaxation.H"
+#include "stressTreatment/StressTreatment.H"
 
 #include "MovingBlock.H"
 
@@ -111,6 +118,87 @@ TEST(Verlet, HistoryFollowsTheParticles)
     // The block deforms enough that the lists were rebuilt (and the particles reordered).
     EXPECT_GT(system->rebuilds(), rebuildsBefore);
     EXPECT_EQ(scheme->state().at("verletStepsSinceEuler"), 40 % 7);
+}
+
+//- The block as granular material under pressure (1 % compressed, p ~ 1 kPa):
+//- the regularised mu(I) law with an elastoPlastic stress.
+std::unique_ptr<gsph::SphSystem> granularBlock()
+{
+    gsph::SphSchemes schemes;
+    schemes.viscous = gsph::SphSchemes::Viscous::stressTensor;
+    const gsph::Dictionary dict = gsph::Dictionary::readString
+    (
+        "rheology muIRegularised;\n"
+        "muIRegularisedCoeffs { d 1.15e-3; rhoS 2500; phi 0.62; I0 0.279; thetaS 20.9;"
+        " theta2 32.76; alphaR 1e-6; inertialNumberDensity grain; }\n"
+        "stressTreatment elastoPlastic;\nelastoPlasticCoeffs { shearModulusFraction 0.5; }\n",
+        "rheologyProperties"
+    );
+    auto rheology = gsph::Rheology::create(dict);
+    auto treatment = gsph::StressTreatment::create(dict, *rheology, rho0, c0);
+    ParticleSet particles = block();
+    for (auto& rho : particles.density) rho *= 1.01;
+    gsph::BoundaryConditions boundaries(gsph::Dictionary::empty("none"), particles);
+    return std::make_unique<gsph::SphSystem>
+    (
+        particles, schemes, dx, gsph::TaitEquationOfState(rho0, c0, 7), Vector::Zero(),
+        std::move(rheology), std::move(treatment), std::move(boundaries)
+    );
+}
+
+TEST(Verlet, CarriedStressLeapsAndFollowsTheParticles)
+{
+    auto system = granularBlock();
+    auto scheme = integrator("verlet", "eulerInterval 7;");
+    ParticleSet& p = system->particles();
+    scheme->initialise(p);
+    const size_t fields = p.extra.size();
+    scheme->initialise(p);
+    EXPECT_EQ(p.extra.size(), fields) << "a second initialise registers nothing new";
+    std::vector<size_t> stress, history;
+    for (const auto& name : gsph::StressRelaxation::componentNames())
+    {
+        stress.push_back(extraIndex(p, name));
+        history.push_back(extraIndex(p, gsph::Verlet::historyName(name)));
+        ASSERT_LT(history.back(), p.extra.size()) << name;
+    }
+    const scalar dt = 1e-3;
+    scalar t = 0;
+    system->prepare(t);
+    system->computeRates();
+    const long rebuildsBefore = system->rebuilds();
+    int leaps = 0;
+    scalar largest = 0;
+    for (int k = 0; k < 40; ++k)
+    {
+        std::map<int, scalar> levelN;
+        for (size_t i = 0; i < p.nReal(); ++i) levelN[p.id[i]] = p.extra[stress[1]][i];
+        const bool leap = scheme->state().at("verletStepsSinceEuler") != 0;
+        const auto before = p.extra;
+        scheme->step(*system, t, dt);
+        // The step's stress is the treatment's advance from the level it leaps
+        // from, with the rates at n (not yet recomputed): redo it and compare.
+        const auto stepped = p.extra;
+        auto start = before;
+        for (size_t c = 0; c < stress.size(); ++c) start[stress[c]] = leap ? before[history[c]] : before[stress[c]];
+        system->advanceStress(start, leap ? 2*dt : dt);
+        for (size_t c = 0; c < stress.size(); ++c)
+        {
+            ASSERT_EQ(p.extra[stress[c]], stepped[stress[c]]) << "step " << k << (leap ? " (leap)" : " (Euler)");
+        }
+        leaps += leap;
+        t += dt;
+        system->prepare(t);
+        system->computeRates();
+        for (size_t i = 0; i < p.nReal(); ++i)
+        {
+            ASSERT_EQ(p.extra[history[1]][i], levelN.at(p.id[i])) << "step " << k << ", particle " << p.id[i];
+            largest = std::max(largest, std::abs(p.extra[stress[1]][i]));
+        }
+    }
+    EXPECT_GT(leaps, 30);
+    EXPECT_GT(largest, 1.0) << "the block carries a shear stress (Pa)";
+    EXPECT_GT(system->rebuilds(), rebuildsBefore) << "the particles were reordered";
 }
 
 TEST(Verlet, ResumedRunFollowsTheUninterruptedOne)
