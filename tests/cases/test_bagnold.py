@@ -4,8 +4,8 @@ cos(theta)/rho_I) (h^1.5 - (h - z)^1.5) with I_theta = I0 (tan(theta) - mu_s)/
 (mu_2 - tan(theta)) (GDR MiDi 2004; Jop, Forterre & Pouliquen 2006). The layer,
 20 particles deep, starts on the analytical profile and must hold it: L2 error
 within 3 % after 0.5 s, for two slopes between arctan(mu_s) = 20.9 deg and
-arctan(mu_2) = 32.76 deg (24 and 26 deg), with the default stress treatment
-(stressRelaxation)."""
+arctan(mu_2) = 32.76 deg (24 and 26 deg), with the tutorial's stress
+treatment (elastoPlastic, as the collapses)."""
 
 import math
 import os
