@@ -108,28 +108,32 @@ void StressRelaxation::advance
     for (size_t i = 0; i < in.n; ++i)
     {
         const Tensor tau0 = gather(extraAtStart, first, i);
+        // The rates at the current stage: the velocity gradient's, and the
+        // Jaumann rotation of the current stress (tau^n for a leap from
+        // tau^{n-1}, the predicted stress in a corrector).
+        const Tensor tau = gather(particles.extra, first, i);
         const Tensor& L = in.velocityGradient[i];
         const Tensor spin = 0.5*(L - L.transpose());
         const Tensor source =
-            G_*deviatoricStrainRate(L) + spin*tau0 - tau0*spin;
+            G_*deviatoricStrainRate(L) + spin*tau - tau*spin;
 
         // Exact integral of the Maxwell decay rate lambda = G/eta over dt.
         const scalar lambda = relaxationRate(in.viscosity[i]);
         const scalar x = lambda*dt;
         const scalar decay = std::exp(-x);
         const scalar weight = x > 1e-12 ? -std::expm1(-x)/lambda : dt;
-        Tensor tau = decay*tau0 + weight*source;
+        Tensor next = decay*tau0 + weight*source;
 
         if (rheology.frictional())
         {
             const scalar limit =
                 rheology.friction(in.strainRate[i], in.pressure[i])*in.pressure[i];
-            const scalar size = magnitude(tau);
-            if (size > limit) tau *= limit/size;
+            const scalar size = magnitude(next);
+            if (size > limit) next *= limit/size;
         }
 
         int k = first;
-        for (const auto& [a, b] : comps) particles.extra[k++][i] = tau(a, b);
+        for (const auto& [a, b] : comps) particles.extra[k++][i] = next(a, b);
     }
 }
 

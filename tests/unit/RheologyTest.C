@@ -510,11 +510,15 @@ TEST(StressTreatment, StressRelaxationRespectsThePlasticLimit)
                 EXPECT_LT((tau[i] - tau[i].transpose()).norm(), 1e-9*(1 + size)) << "not symmetric";
             }
         }
-        // advance() integrates from the start-of-step state: repeating it
-        // gives the same stress, it does not accumulate.
-        t->advance(particles, extraAtStart, in, *r, 1e-5);
+        // advance() integrates from the start-of-step state, the current
+        // stress entering only through the Jaumann rotation: without spin,
+        // repeating it gives the same stress, it does not accumulate.
+        std::vector<Tensor> symmetric(n);
+        for (size_t i = 0; i < n; ++i) symmetric[i] = (0.5*(L[i] + L[i].transpose())).eval();
+        const StressInputs noSpin{symmetric, gd, p, eta, n};
+        t->advance(particles, extraAtStart, noSpin, *r, 1e-5);
         const auto once = particles.extra;
-        t->advance(particles, extraAtStart, in, *r, 1e-5);
+        t->advance(particles, extraAtStart, noSpin, *r, 1e-5);
         EXPECT_EQ(particles.extra, once);
     }
 }
@@ -599,6 +603,55 @@ TEST(StressTreatment, ElastoPlasticHoldsStressBelowYieldUnderVibration)
     EXPECT_LT((tauPlastic - elastic).norm(), 1e-9*limit);
     EXPECT_LT((tauPlastic - loaded).norm(), 1e-6*limit);
     EXPECT_LT(StressTreatment::magnitude(tauMaxwell), 0.1*StressTreatment::magnitude(loaded));
+}
+
+// Under a rigid rotation (L antisymmetric: no strain rate) the Jaumann rate
+// only turns the stress, tau(t) = R tau_0 R^T with R the rotation by omega t.
+// Leaping as Verlet does, tau^{n+1} from tau^{n-1} over 2 dt with the
+// rotation of the current stress tau^n, follows it to second order and keeps
+// its size; a rotation taken at tau^{n-1} (forward Euler over 2 dt) would
+// grow it by (1 + (2 omega dt)^2)^(steps/2), 22 % here.
+TEST(StressTreatment, CarriedStressRotatesWithTheCurrentStress)
+{
+    CarriedStress plastic("stressTreatment elastoPlastic; elastoPlasticCoeffs { shearModulusFraction 0.5; }");
+    const scalar omega = 10, dt = 1e-3, p = 1e4;
+    const int steps = 1000;
+    Tensor L = Tensor::Zero();
+    L(0, 1) = -omega;
+    L(1, 0) = omega;   // u = omega (-y, x): rotation at rate omega
+    std::vector<Tensor> Ls{L}, tau(1);
+    std::vector<scalar> gd{0}, ps{p}, eta{plastic.rheology->viscosity(0, p, 1550)};
+    const StressInputs in{Ls, gd, ps, eta, 1};
+    Tensor tau0 = Tensor::Zero();
+    tau0(0, 0) = 100;
+    tau0(1, 1) = -100;
+    auto set = [&](const Tensor& t)   // the stored components xx, xy, yy
+    {
+        plastic.particles.extra[0][0] = t(0, 0);
+        plastic.particles.extra[1][0] = t(0, 1);
+        plastic.particles.extra[2][0] = t(1, 1);
+    };
+    auto rotated = [&](scalar time)
+    {
+        const scalar c = std::cos(omega*time), sn = std::sin(omega*time);
+        Tensor R;
+        R << c, -sn, sn, c;
+        return Tensor(R*tau0*R.transpose());
+    };
+    // Level n-1 exact at -dt, level n the start: then leap.
+    set(rotated(-dt));
+    auto previous = plastic.particles.extra;
+    set(tau0);
+    for (int k = 0; k < steps; ++k)
+    {
+        const auto current = plastic.particles.extra;
+        plastic.treatment->advance(plastic.particles, previous, in, *plastic.rheology, 2*dt);
+        previous = current;
+    }
+    plastic.treatment->stress(plastic.particles, in, *plastic.rheology, tau);
+    const Tensor exact = rotated(steps*dt);
+    EXPECT_NEAR(StressTreatment::magnitude(tau[0]), 100, 0.5);
+    EXPECT_LT((tau[0] - exact).norm(), 0.02*exact.norm());
 }
 
 // Beyond yield the trial stress is returned radially: the size is mu(I) p and

@@ -177,10 +177,15 @@ TEST(Verlet, CarriedStressLeapsAndFollowsTheParticles)
         const auto before = p.extra;
         scheme->step(*system, t, dt);
         // The step's stress is the treatment's advance from the level it leaps
-        // from, with the rates at n (not yet recomputed): redo it and compare.
+        // from, with the rates at n (not yet recomputed, the stress back at
+        // level n for its rotation): redo it and compare.
         const auto stepped = p.extra;
         auto start = before;
-        for (size_t c = 0; c < stress.size(); ++c) start[stress[c]] = leap ? before[history[c]] : before[stress[c]];
+        for (size_t c = 0; c < stress.size(); ++c)
+        {
+            start[stress[c]] = leap ? before[history[c]] : before[stress[c]];
+            p.extra[stress[c]] = before[stress[c]];
+        }
         system->advanceStress(start, leap ? 2*dt : dt);
         for (size_t c = 0; c < stress.size(); ++c)
         {
