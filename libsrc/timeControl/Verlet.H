@@ -7,10 +7,9 @@
 // rho^{n+1} = rho^n + dt D^n) that couples the even and odd sequences again.
 // A stress treatment's carried state (the stress of stressRelaxation and
 // elastoPlastic) leaps the same way, tau^{n+1} from tau^{n-1} over 2 dt with
-// the rate at n (its Jaumann rotation taken at n-1, the level it starts
-// from: first order, like the Euler steps): a stress stepped by Euler from
-// tau^n beside the leaping velocity feeds the leapfrog's odd-even mode,
-// which an undamped elastic stress lets grow.
+// the rate at n (the velocity gradient and the Jaumann rotation of tau^n): a
+// stress stepped by Euler from tau^n beside the leaping velocity feeds the
+// leapfrog's odd-even mode, which an undamped elastic stress lets grow.
 // The level n-1 is carried as extra particle fields (velocity0X, ...,
 // density0, stressXX0, ...), so it follows reordering and is written with
 // each time, and a resumed run continues exactly.
