@@ -10,7 +10,7 @@ step acoustic: no viscous limit binds).
      10 tau_c the largest speed is below 1e-3 sqrt(g h0) (verification.md) and
      has not grown, the median speed is below 5e-5 sqrt(g h0) (the bulk is
      still: the Maxwell stress of stressRelaxation, whose relaxation the
-     particle noise drives, leaves it at 0.9e-4 and creeping), and the median
+     particle noise drives, leaves it at 0.6-0.9e-4 and creeping), and the median
      particle moves less than 0.05 spacing.
 Zero and negative pressures at the free surface occur in all three (the
 clipped granular pressure is checked directly by the unit tests)."""
