@@ -36,6 +36,14 @@ public:
         return result;
     }
 
+    //- The registered names, sorted, separated by spaces (for messages).
+    static std::string joinedNames()
+    {
+        std::string result;
+        for (const auto& n : names()) result += (result.empty() ? "" : " ") + n;
+        return result;
+    }
+
     //- Build the model called name; an unknown name lists the valid ones.
     static std::unique_ptr<Base> create
     (
@@ -48,11 +56,9 @@ public:
         const auto found = table().find(name);
         if (found == table().end())
         {
-            std::string valid;
-            for (const auto& n : names()) valid += " " + n;
             throw FatalError
             (
-                "unknown " + kind + " '" + name + "'; valid choices are:" + valid,
+                "unknown " + kind + " '" + name + "'; valid choices are: " + joinedNames(),
                 where
             );
         }

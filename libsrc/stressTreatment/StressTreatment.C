@@ -20,12 +20,10 @@ std::unique_ptr<StressTreatment> StressTreatment::create
     {
         if (rheology.frictional())
         {
-            std::string valid;
-            for (const auto& n : Selector::names()) valid += (valid.empty() ? "" : " ") + n;
             throw FatalError
             (
                 "the frictional rheology '" + rheology.name() + "' needs an explicit "
-                "'stressTreatment' (valid choices: " + valid + ")",
+                "'stressTreatment' (valid choices: " + Selector::joinedNames() + ")",
                 dict.fileName()
             );
         }

@@ -56,7 +56,7 @@ void Verlet::initialise(ParticleSet& particles)
     {
         if (isHistory(present[k])) continue;
         carried_.push_back(static_cast<int>(k));
-        carriedHistory_.push_back(particles.addExtra(historyName(particles.extraNames[k])));
+        carriedHistory_.push_back(particles.addExtra(historyName(present[k])));
         particles.extra[carriedHistory_.back()] = particles.extra[k];
     }
     for (const auto& name : historyNames()) history_.push_back(particles.addExtra(name));
