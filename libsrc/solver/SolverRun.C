@@ -203,7 +203,13 @@ int SolverRun::run()
     const ParticleSet& p = system.particles();
     std::cout << "Starting from time " << case_.startName << ": " << p.nReal() << " particles ("
               << p.nMaterial() << " material), h = " << system.h() << " m, time scheme "
-              << case_.integrator->name() << "\n\n" << std::flush;
+              << case_.integrator->name();
+    if (system.sidewalls())
+    {
+        std::cout << ", side walls " << system.sidewalls()->name() << " " << system.sidewalls()->width()
+                  << " m apart";
+    }
+    std::cout << "\n\n" << std::flush;
 
     system.prepare(t_);
     system.computeRates();

@@ -105,10 +105,18 @@ SphCase SphCase::read(const std::filesystem::path& caseDir)
         particles
     );
 
+    // The side walls of a narrow channel (absent: plane strain).
+    const std::filesystem::path sidewallFile = caseDir/"constant/sidewallProperties";
+    std::unique_ptr<SidewallFriction> sidewalls;
+    if (std::filesystem::exists(sidewallFile))
+    {
+        sidewalls = SidewallFriction::create(Dictionary::readFile(sidewallFile));
+    }
+
     c.system = std::make_unique<SphSystem>
     (
         std::move(particles), schemes, spacing, eos, g, std::move(rheology),
-        std::move(treatment), std::move(boundaries)
+        std::move(treatment), std::move(boundaries), std::move(sidewalls)
     );
 
     // Carried model state (e.g. the stress of stressRelaxation, the time

@@ -35,7 +35,8 @@ SphSystem::SphSystem
     const Vector& gravity,
     std::unique_ptr<Rheology> rheology,
     std::unique_ptr<StressTreatment> treatment,
-    BoundaryConditions boundaries
+    BoundaryConditions boundaries,
+    std::unique_ptr<SidewallFriction> sidewalls
 )
 :
     particles_(std::move(particles)),
@@ -50,6 +51,7 @@ SphSystem::SphSystem
     treatment_(std::move(treatment)),
     boundaries_(std::move(boundaries)),
     walls_(table_, gravity_),
+    sidewalls_(std::move(sidewalls)),
     skin_(skinFraction*table_.radius())
 {
     if (schemes_.viscous != SphSchemes::Viscous::none && !rheology_)
@@ -531,6 +533,20 @@ void SphSystem::computeForces()
     if constexpr (CoulombWalls) setWallFriction();
 }
 
+void SphSystem::setSidewallFriction()
+{
+    const int* type = particles_.type.data();
+    const scalar* rho = particles_.density.data();
+    sidewallFriction_.reset(particles_.nReal());
+    forEachParticle(particles_.nReal(), [&](size_t i)
+    {
+        if (type[i] != material) return;
+        // In the plane of the flow every direction is along the side walls.
+        sidewallFriction_.set(i, sidewalls_->deceleration(pressure_[i], rho[i]), Vector::Zero());
+    });
+    sidewallFriction_.finish();
+}
+
 void SphSystem::setWallFriction()
 {
     const int* type = particles_.type.data();
@@ -597,6 +613,7 @@ void SphSystem::computeRates()
     };
     if (schemes_.artificialViscosity) dispatchDiffusion(std::true_type());
     else dispatchDiffusion(std::false_type());
+    if (sidewalls_) setSidewallFriction();
 }
 
 TimeStepLimits SphSystem::limits() const

@@ -4,6 +4,7 @@
 // advances. Models are chosen once; the pair loop is compiled for the chosen
 // terms only, so a term that is off costs nothing.
 
+#include "bodyForces/SidewallFriction.H"
 #include "boundaries/BoundaryConditions.H"
 #include "boundaries/WallBoundary.H"
 #include "core/Profiler.H"
@@ -29,7 +30,8 @@ namespace gsph
 class SphSystem
 {
 public:
-    //- Assemble from the particles, the scheme and the models (rheology may be null).
+    //- Assemble from the particles, the scheme and the models (rheology and the
+    //- side walls' friction may be null).
     SphSystem
     (
         ParticleSet particles,
@@ -39,7 +41,8 @@ public:
         const Vector& gravity,
         std::unique_ptr<Rheology> rheology,
         std::unique_ptr<StressTreatment> treatment,
-        BoundaryConditions boundaries
+        BoundaryConditions boundaries,
+        std::unique_ptr<SidewallFriction> sidewalls = nullptr
     );
 
     //- The particles.
@@ -73,12 +76,19 @@ public:
     //- Advance the stress treatment's state from its start-of-step value over dt.
     void advanceStress(const std::vector<std::vector<scalar>>& extraAtStart, scalar dt);
 
-    //- True if some particle rubs on a coulomb wall at the state of the last computeRates().
-    bool hasFriction() const { return wallFriction_.any(); }
+    //- True if some particle rubs on side walls or a coulomb wall at the state of the last computeRates().
+    bool hasFriction() const { return sidewallFriction_.any() || wallFriction_.any(); }
 
-    //- Apply the Coulomb friction of particle i over dt to its updated velocity v
-    //- (CoulombFriction: it stops a particle, never reverses it).
-    void applyFriction(Vector& v, size_t i, scalar dt) const { wallFriction_.apply(v, i, dt); }
+    //- Apply the side walls' and coulomb walls' friction of particle i over dt to its
+    //- updated velocity v (CoulombFriction: each stops a particle, never reverses it).
+    void applyFriction(Vector& v, size_t i, scalar dt) const
+    {
+        if (sidewallFriction_.any()) sidewallFriction_.apply(v, i, dt);
+        if (wallFriction_.any()) wallFriction_.apply(v, i, dt);
+    }
+
+    //- The side walls' friction (null for plane strain).
+    const SidewallFriction* sidewalls() const { return sidewalls_.get(); }
 
     //- Clamp boundary densities from below at rho0 (if the scheme asks for it).
     void clampBoundaryDensity();
@@ -154,6 +164,9 @@ private:
     template<bool ArtificialViscosity, SphSchemes::Diffusion Diffusion, ViscousPass Viscous, bool CoulombWalls>
     void computeForces();
 
+    //- The side walls' friction bound 2 mu_w p/(rho W) of each material particle.
+    void setSidewallFriction();
+
     //- The friction bound mu_w N of each material particle next to a coulomb
     //- wall, from the force pass's sums (wallForce_, wallFrictionForce_, wallColour_).
     void setWallFriction();
@@ -203,6 +216,10 @@ private:
     std::vector<Vector> wallColour_;
     //- The coulomb walls' friction on each particle.
     CoulombFriction wallFriction_;
+    //- The side walls' friction model (null for plane strain).
+    std::unique_ptr<SidewallFriction> sidewalls_;
+    //- The side walls' friction on each particle.
+    CoulombFriction sidewallFriction_;
     //- Where each slice of the neighbour sort starts (the blocks of the symmetric pair loop).
     std::vector<int> slices_;
     //- Positions of the real particles when the lists were built.

@@ -1,0 +1,29 @@
+#include "bodyForces/SidewallFriction.H"
+
+#include "io/Dictionary.H"
+
+namespace gsph
+{
+
+std::unique_ptr<SidewallFriction> SidewallFriction::create(const Dictionary& dict)
+{
+    std::vector<std::string> valid = Selector::names();
+    valid.push_back("none");
+    std::vector<std::string> keys{"sidewallFriction"};
+    for (const auto& n : Selector::names()) keys.push_back(n + "Coeffs");
+    dict.checkKeys(keys);
+    const std::string name = dict.getChoice("sidewallFriction", valid);
+    if (name == "none") return nullptr;
+    const std::string coeffs = name + "Coeffs";
+    if (!dict.isDict(coeffs))
+    {
+        throw FatalError
+        (
+            "sidewallFriction '" + name + "' needs a sub-dictionary '" + coeffs + "'",
+            dict.where("sidewallFriction")
+        );
+    }
+    return Selector::create("sidewallFriction", name, dict.where("sidewallFriction"), dict.subDict(coeffs));
+}
+
+} // namespace gsph

@@ -1,0 +1,89 @@
+"""The side walls' friction of a narrow channel (constant/sidewallProperties,
+Jop, Forterre & Pouliquen 2005): a layer H = 0.02 m deep (20 particles) set sliding at U0 =
+0.5 m/s along a level, frictionless floor (a coulomb wall of mu_w = 0)
+between side walls W = 0.045 m apart of friction mu_w = tan(24.8 deg) is held
+back by 2 mu_w p/(rho W) per unit mass, p = rho g (H - z); its mean,
+mu_w g H/W, decelerates the whole layer (the shear it needs inside, at most
+mu_w H/(2W) p, is far below mu_s p: the layer slides as a block), so it stops
+after U0^2/(2 a) in U0/a: within 1 % under both time schemes, and never moves
+back. Without the side walls (sidewallFriction none) the same layer keeps
+its speed. The block holds while the friction acts on a layer of
+hydrostatic pressure: over the first quarter of the slide the mean speed
+falls at mu_w g H/W within 1 %. Later the layer, sliding over the floor's
+lattice of particles, starts to bounce (its mean pressure swings by 10 %) and
+to shear (the top row, at the pressure of half a spacing, is held by neither
+the walls nor its own yield stress), so the stop is checked to 5 % in
+distance and 10 % in time."""
+
+import math
+import os
+import sys
+import tempfile
+import shutil
+
+from gsphcase import TUTORIALS, check, fail, material, read_time, run, set_entry, times
+
+CHUTE = os.path.join(TUTORIALS, "verification", "bagnoldChute")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from test_chuteExact import chute, mean_speed, mean_x_displacement  # noqa: E402
+
+G, H, W, U0 = 9.81, 0.02, 0.045, 0.5
+MU = math.tan(math.radians(24.8))
+
+
+def channel(top, name, scheme, model):
+    """The level layer sliding over a frictionless floor, between side walls (model) or none."""
+    deceleration = MU * G * H / W
+    stop = U0 / deceleration
+    case = chute(top, name, 0.0, 20, "%.4f" % (1.5 * stop), "timeScheme", scheme)
+    set_entry(case, "system/controlDict", "writeInterval", "%.6g" % (stop / 50))
+    with open(os.path.join(case, "constant", "boundaryProperties"), "a") as f:
+        f.write("boundaries { floor { group 1; motion fixed; wall coulomb; muW 0; } }\n")
+    with open(os.path.join(case, "constant", "sidewallProperties"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object sidewallProperties; }\n"
+                "sidewallFriction %s;\ncoulombCoeffs { width %g; thetaW 24.8; }\n" % (model, W))
+    gen = os.path.join(case, "system", "particleGenDict")
+    text = open(gen).read()
+    moving = text.replace("max (0.02 0.02); }", "max (0.02 0.02); velocity (%g 0); }" % U0)
+    if moving == text:
+        fail("the layer could not be set moving")
+    open(gen, "w").write(moving)
+    run("particleGen", case)
+    log = run("granularSPHFoam", case)
+    return case, log, deceleration, stop
+
+
+def main():
+    top = tempfile.mkdtemp(prefix="gsph_sidewalls_")
+    for scheme in ("verlet", "predictorCorrector"):
+        case, log, deceleration, stop = channel(top, "channel_" + scheme, scheme, "coulomb")
+        check("side walls coulomb 0.045 m apart" in log, "%s: the log names the side walls" % scheme)
+        distance = U0 * U0 / (2 * deceleration)
+        speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
+        sliding = [(t, u) for t, u in speeds if t <= 0.25 * stop]
+        n = len(sliding)
+        tm = sum(t for t, _ in sliding) / n
+        um = sum(u for _, u in sliding) / n
+        slope = sum((t - tm) * (u - um) for t, u in sliding) / sum((t - tm) ** 2 for t, _ in sliding)
+        stopped = next(t for t, u in speeds if u <= 1e-3 * U0)
+        moved = mean_x_displacement(case)[-1][1]
+        print("%s: deceleration %.4f m/s^2 (mu_w g H/W %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
+              % (scheme, -slope, deceleration, stopped, stop, moved, distance))
+        check(abs(-slope - deceleration) < 0.01 * deceleration,
+              "%s: decelerates at mu_w g H/W within 1 %% over the first quarter of the slide" % scheme)
+        check(abs(moved - distance) < 0.05 * distance, "%s: stops after U0^2/(2 a) within 5 %%" % scheme)
+        check(abs(stopped - stop) < 0.1 * stop, "%s: at rest at U0/a = %.4f s within 10 %% (%.4f s)"
+              % (scheme, stop, stopped))
+        after = [u for t, u in speeds if t > stopped]
+        check(all(abs(u) < 0.01 * U0 for u in after),
+              "%s: stays stopped, never moving back (|mean speed| below 1 %% of U0: %.2g)"
+              % (scheme, max(abs(u) for u in after)))
+    case, log, _, stop = channel(top, "planeStrain", "verlet", "none")
+    check("side walls" not in log, "none: plane strain, no side walls in the log")
+    last = mean_speed(case, times(case)[-1])
+    check(abs(last - U0) < 1e-3 * U0, "none: the layer keeps its speed %.5f m/s (U0 %.2f)" % (last, U0))
+    shutil.rmtree(top, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
