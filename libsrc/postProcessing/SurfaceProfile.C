@@ -202,6 +202,18 @@ scalar SurfaceProfile::at(scalar x) const
 }
 
 
+scalar SurfaceProfile::frontAt(scalar thickness) const
+{
+    std::size_t k = heights_.size();
+    while (k > 0 && heights_[k - 1] < thickness) --k;
+    if (k == heights_.size()) return stations_.back();
+    if (k == 0) return stations_.front();
+    // Between station k - 1 (at least thickness) and k (below it).
+    const scalar fraction = (heights_[k - 1] - thickness)/(heights_[k - 1] - heights_[k]);
+    return stations_[k - 1] + fraction*(stations_[k] - stations_[k - 1]);
+}
+
+
 std::vector<scalar> SurfaceProfile::at(const std::vector<scalar>& xs) const
 {
     std::vector<scalar> h;

@@ -67,6 +67,11 @@ public:
     //- The front L: the last station.
     scalar front() const { return stations_.back(); }
 
+    //- The front of the deposit where it is at least thickness thick: the farthest
+    //- point of the profile at height thickness (linear between stations), the last
+    //- station if its height is thickness or more, the first station if no height is.
+    scalar frontAt(scalar thickness) const;
+
     //- The height at the back wall H: the first height.
     scalar backHeight() const { return heights_.front(); }
 

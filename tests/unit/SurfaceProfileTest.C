@@ -287,3 +287,17 @@ TEST(SurfaceProfile, RsmInterpolatesTheComputedSurfaceOnTheReferenceStations)
     EXPECT_DOUBLE_EQ(0.2, SurfaceError(reference, SurfaceProfile({0, 0.5}, {2, 2})).rsm());
     EXPECT_THROW(SurfaceError(SurfaceProfile({0, 1}, {0, 0}), reference), FatalError);
 }
+
+TEST(SurfaceProfile, FrontAtAThicknessIsWhereTheSurfaceCrossesIt)
+{
+    // A wedge 0.1 m high at x = 0 down to 0.01 m at x = 0.9, then a thin tail
+    // 0.004 m thick out to 1.2 m: a front 0.005 m thick lies on the wedge's
+    // last stretch, h = 0.01 - 0.006 (x - 0.9)/0.1 reaching 0.005 at 0.9833;
+    // thinner than the tail it is the tail's end, thicker than all the first station.
+    const SurfaceProfile profile({0.0, 0.9, 1.0, 1.2}, {0.1, 0.01, 0.004, 0.004});
+    EXPECT_NEAR(profile.frontAt(0.005), 0.9 + 0.1*5.0/6.0, 1e-12);
+    EXPECT_EQ(profile.frontAt(0.003), 1.2);
+    EXPECT_EQ(profile.frontAt(0.0), profile.front());
+    EXPECT_NEAR(profile.frontAt(0.055), 0.45, 1e-12);
+    EXPECT_EQ(profile.frontAt(0.2), 0.0);
+}

@@ -6,6 +6,8 @@
 // Reads the optional system/surfaceSampleDict:
 //     origin           (0 0);          // back wall x and bed y the bins and h start from
 //     binWidth         0.004;          // default: spacing of constant/particleProperties
+//     frontThickness   0.0115;         // the front L is where the deposit is this thick;
+//                                      // default 0: the farthest particle
 //     plotTimes        (1 2 3);        // times of surfaces.png, in units of tau_c
 //     snapshotTimes    (0.04 0.229);   // times of the particle snapshots, in s; default none
 //     referenceLength  0.1696;         // h0 of tau_c = sqrt(h0/|g|) and a = h0/l0; default:
@@ -13,7 +15,7 @@
 //                                      // l0: particleProperties)
 // Writes postProcessing/surfaceSample/<time>/surface.dat (x h) for every time,
 // or only the one of -time, then, from every time of the case sampled so far,
-// postProcessing/surfaceSample/front.dat (t, t/tau_c, L, H) and, unless
+// postProcessing/surfaceSample/front.dat (t, t/tau_c, L, H, the farthest particle) and, unless
 // -noPlots, postProcessing/plots/surfaces.png and frontHeight.png with gnuplot,
 // each next to the gnuplot script (.gp) that made it.
 // At the written time nearest to each snapshot time it writes the failure line
@@ -73,6 +75,8 @@ struct Settings
     scalar spacing = 0;
     //- Bin width.
     scalar binWidth = 0;
+    //- Thickness of the deposit at its front L (0: the farthest particle).
+    scalar frontThickness = 0;
     //- Times of surfaces.png in units of tau_c.
     std::vector<scalar> plotTimes;
     //- Times of the particle snapshots in s.
@@ -86,13 +90,14 @@ Settings readSettings(const fs::path& caseDir)
     const fs::path dictFile = caseDir/"system/surfaceSampleDict";
     const Dictionary dict = fs::exists(dictFile)
         ? Dictionary::readFile(dictFile) : Dictionary::empty(dictFile.string());
-    dict.checkKeys({"origin", "binWidth", "plotTimes", "snapshotTimes", "referenceLength"});
+    dict.checkKeys({"origin", "binWidth", "frontThickness", "plotTimes", "snapshotTimes", "referenceLength"});
     const Dictionary particles = Dictionary::readFile(caseDir/"constant/particleProperties");
 
     Settings s(CollapseScales::read(caseDir));
     s.origin = dict.getOrDefault<Vector>("origin", Vector::Zero());
     s.spacing = particles.getBounded<double>("spacing", 1e-12, big);
     s.binWidth = dict.getOrDefaultBounded<double>("binWidth", s.spacing, 1e-12, big);
+    s.frontThickness = dict.getOrDefaultBounded<double>("frontThickness", 0.0, 0.0, big);
     s.plotTimes = dict.getOrDefault<std::vector<double>>("plotTimes", {1, 2, 3});
     s.snapshotTimes = dict.getOrDefault<std::vector<double>>("snapshotTimes", {});
     for (const scalar t : s.snapshotTimes)
@@ -161,7 +166,7 @@ SurfaceProfile sampleTime
            << " (" << time.time/s.scales.tauC() << " tau_c)\n"
            << "bins of " << s.binWidth << " m from x = " << s.origin[0]
            << " m, h above y = " << s.origin[dim - 1] << " m\n"
-           << "front L = " << profile.front() << " m, back-wall height H = "
+           << "end of the profile (the farthest particle) " << profile.front() << " m, back-wall height H = "
            << profile.backHeight() << " m\n"
            << "x (m)  h (m)";
     const fs::path file = surfaceFile(caseDir, timeName);
@@ -342,7 +347,7 @@ void deposit
 {
     const CollapseScales& c = s.scales;
     const scalar a = c.aspectRatio();
-    const scalar runout = profile.front() - s.origin[0];
+    const scalar runout = profile.frontAt(s.frontThickness) - s.origin[0];
     const scalar height = profile.backHeight();
     const scalar ourRunout = (runout - c.l0())/c.l0();
     const scalar ourHeight = height/c.l0();
@@ -358,7 +363,8 @@ void deposit
         << " tau_c) against the scaling laws of\n# " << DepositLaws::citation() << "\n"
         << "# a = h0/l0 = " << a << " (h0 = " << c.h0() << " m, l0 = " << c.l0() << " m)\n"
         << "# runout L_inf = " << runout << " m (front of the deposit from the back wall x = "
-        << s.origin[0] << " m)\n"
+        << s.origin[0] << " m, where it is " << s.frontThickness << " m thick; the farthest particle "
+        << profile.front() - s.origin[0] << " m)\n"
         << "# final height H_inf = " << height << " m (at the back wall)\n"
         << "# runout law: (L_inf - l0)/l0 = " << DepositLaws::runoutLaw(a) << "\n"
         << "# height law: H_inf/l0 = " << DepositLaws::heightLaw(a) << "\n"
@@ -372,7 +378,9 @@ void deposit
     std::cout << std::setprecision(4)
               << "\nDeposit at the final time " << time.second << " (" << time.first/c.tauC() << " tau_c)\n"
               << "    a = h0/l0          : " << a << " (h0 = " << c.h0() << " m, l0 = " << c.l0() << " m)\n"
-              << "    runout L_inf       : " << runout << " m (front of the deposit from the back wall)\n"
+              << "    runout L_inf       : " << runout << " m (front of the deposit from the back wall, where it is "
+              << s.frontThickness << " m thick; the farthest particle at " << profile.front() - s.origin[0]
+              << " m)\n"
               << "    final height H_inf : " << height << " m (at the back wall)\n"
               << "  against " << DepositLaws::citation() << ":\n"
               << "    (L_inf - l0)/l0    : " << ourRunout << ", law " << lawRunout << " = "
@@ -448,7 +456,7 @@ int main(int argc, char** argv)
             {
                 const SurfaceProfile profile = sampleTime(caseDir, name, s);
                 std::cout << "Time = " << name << "  (" << t/s.scales.tauC() << " tau_c)  L = "
-                          << profile.front() << " m  H = " << profile.backHeight() << " m\n";
+                          << profile.frontAt(s.frontThickness) << " m  H = " << profile.backHeight() << " m\n";
             }
 
             // Every time of the case sampled so far, this run or an earlier one.
@@ -456,16 +464,17 @@ int main(int argc, char** argv)
             std::ostringstream front;
             front.imbue(std::locale::classic());
             front << std::setprecision(9)
-                  << "# surfaceSample: front position L and height at the back wall H\n"
+                  << "# surfaceSample: front position L (where the deposit is " << s.frontThickness
+                  << " m thick), height at the back wall H, the farthest particle\n"
                   << "# tau_c = sqrt(h0/g) = " << s.scales.tauC() << " s\n"
-                  << "# t (s)  t/tau_c  L (m)  H (m)\n";
+                  << "# t (s)  t/tau_c  L (m)  H (m)  farthest (m)\n";
             for (const auto& [t, name] : times)
             {
                 if (fs::exists(surfaceFile(caseDir, name)))
                 {
                     const SurfaceProfile profile = SurfaceProfile::readFile(surfaceFile(caseDir, name));
-                    front << t << " " << t/s.scales.tauC() << " " << profile.front() << " "
-                          << profile.backHeight() << "\n";
+                    front << t << " " << t/s.scales.tauC() << " " << profile.frontAt(s.frontThickness) << " "
+                          << profile.backHeight() << " " << profile.front() << "\n";
                     sampled.emplace_back(t, name);
                 }
             }
