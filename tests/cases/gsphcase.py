@@ -2,7 +2,6 @@
 edit its dictionaries, run the applications and read what they wrote.
 Plain python3, no third-party modules."""
 
-import array
 import contextlib
 import filecmp
 import math
@@ -15,6 +14,8 @@ import sys
 import tempfile
 
 ROOT = os.environ.get("GSPH_ROOT", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
+sys.path.insert(0, os.path.join(ROOT, "bin"))
+from gsphFields import material, read_field, read_time, times  # noqa: E402,F401
 BIN = os.environ.get("GSPH_BIN", os.path.join(ROOT, "platform", "bin"))
 TUTORIALS = os.path.join(ROOT, "tutorials")
 
@@ -57,10 +58,13 @@ def temporary_case(tutorial, name=None):
     base = tempfile.mkdtemp(prefix="gsph_")
     dest = os.path.join(base, name or os.path.basename(tutorial))
     source = os.path.join(TUTORIALS, tutorial)
-    results = shutil.ignore_patterns("[0-9]*", "VTK", "postProcessing", "log.*")
-    # Results are skipped only in the case folder itself: a reference folder
-    # inside it keeps its numbered sample directories.
-    shutil.copytree(source, dest, ignore=lambda d, names: results(d, names) if d == source else set())
+    results = shutil.ignore_patterns("[0-9]*", "VTK", "postProcessing", "log.*", "spacing0.00*", "runs")
+    # Results are skipped only in the case folder itself (a reference folder
+    # inside it keeps its numbered sample directories) and in constant/
+    # (particleGen's particleProperties).
+    constant = os.path.join(source, "constant")
+    shutil.copytree(source, dest, ignore=lambda d, names: results(d, names) if d == source else
+                    ({"particleProperties"} & set(names) if d == constant else set()))
     return dest
 
 
@@ -125,61 +129,6 @@ def execute(app, case, timeout):
     except subprocess.TimeoutExpired:
         return None, "(timed out)"
     return proc.returncode, proc.stdout.decode(errors="replace")
-
-
-def times(case):
-    """The time directory names of case, sorted by time."""
-    names = []
-    for n in os.listdir(case):
-        try:
-            t = float(n)
-        except ValueError:
-            continue
-        if os.path.isdir(os.path.join(case, n)):
-            names.append((t, n))
-    return [n for _, n in sorted(names)]
-
-
-def read_field(path):
-    """Read a field file (ascii or binary): a list of floats, of tuples, or of ints."""
-    with open(path, "rb") as f:
-        data = f.read()
-    end = data.index(b"}")
-    header = data[:end].decode()
-    kind = re.search(r"class\s+(\w+);", header).group(1)
-    binary = re.search(r"format\s+(\w+);", header).group(1) == "binary"
-    m = re.compile(rb"\s*(\d+)\s*\(").match(data, end + 1)
-    n = int(m.group(1))
-    body = m.end()
-    if binary:
-        if kind == "labelField":
-            a = array.array("i")
-            a.frombytes(data[body:body + 4 * n])
-            return list(a)
-        comps = 1 if kind == "scalarField" else int((len(data) - body - 2) / (8 * n)) if n else 2
-        a = array.array("d")
-        a.frombytes(data[body:body + 8 * n * comps])
-        if kind == "scalarField":
-            return list(a)
-        return [tuple(a[comps * i:comps * i + comps]) for i in range(n)]
-    text = data[body:].decode()
-    if kind == "vectorField":
-        vals = re.findall(r"\(([^()]*)\)", text)[:n]
-        return [tuple(float(x) for x in v.split()) for v in vals]
-    tokens = text.replace(")", " ").split()[:n]
-    return [int(t) for t in tokens] if kind == "labelField" else [float(t) for t in tokens]
-
-
-def read_time(case, name):
-    """All fields of time directory name of case, as a dict."""
-    d = os.path.join(case, name)
-    return {f: read_field(os.path.join(d, f)) for f in os.listdir(d)
-            if os.path.isfile(os.path.join(d, f)) and not f.startswith(".")}
-
-
-def material(fields, name):
-    """The values of field name for the material particles (type 0)."""
-    return [v for v, t in zip(fields[name], fields["type"]) if t == 0]
 
 
 def snapshot(case):

@@ -19,8 +19,11 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tests", "cases"))
-from gsphcase import read_time, times, material  # noqa: E402
+# The field reader: through the environment (etc/bashrc) wherever the tutorial
+# was copied, or from the source tree it sits in.
+sys.path.insert(0, os.path.join(os.environ.get("GSPH_PROJECT_DIR", os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")), "bin"))
+from gsphFields import read_time, times, material  # noqa: E402
 
 MU_S, MU_2 = math.tan(math.radians(20.9)), math.tan(math.radians(32.76))
 I0, D, RHO0, RHO_I, G = 0.279, 1.15e-3, 1550.0, 2500.0, 9.81

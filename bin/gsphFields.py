@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""Reading a granularSPH case from python (plain python3, no third-party
+modules): its time directories and the fields in them, ascii or binary.
+Used by the tutorials' scripts and the case-level tests; a tutorial finds it
+in $GSPH_PROJECT_DIR/bin (etc/bashrc) or in the bin/ of its source tree:
+    import gsphFields
+    fields = gsphFields.read_time(case, gsphFields.times(case)[-1])
+    speeds = gsphFields.material(fields, "speed")"""
+
+import array
+import os
+import re
+
+
+def times(case):
+    """The time directory names of case, sorted by time."""
+    names = []
+    for n in os.listdir(case):
+        try:
+            t = float(n)
+        except ValueError:
+            continue
+        if os.path.isdir(os.path.join(case, n)):
+            names.append((t, n))
+    return [n for _, n in sorted(names)]
+
+
+def read_field(path):
+    """Read a field file (ascii or binary): a list of floats, of tuples, or of ints."""
+    with open(path, "rb") as f:
+        data = f.read()
+    end = data.index(b"}")
+    header = data[:end].decode()
+    kind = re.search(r"class\s+(\w+);", header).group(1)
+    binary = re.search(r"format\s+(\w+);", header).group(1) == "binary"
+    m = re.compile(rb"\s*(\d+)\s*\(").match(data, end + 1)
+    n = int(m.group(1))
+    body = m.end()
+    if binary:
+        if kind == "labelField":
+            a = array.array("i")
+            a.frombytes(data[body:body + 4 * n])
+            return list(a)
+        comps = 1 if kind == "scalarField" else int((len(data) - body - 2) / (8 * n)) if n else 2
+        a = array.array("d")
+        a.frombytes(data[body:body + 8 * n * comps])
+        if kind == "scalarField":
+            return list(a)
+        return [tuple(a[comps * i:comps * i + comps]) for i in range(n)]
+    text = data[body:].decode()
+    if kind == "vectorField":
+        vals = re.findall(r"\(([^()]*)\)", text)[:n]
+        return [tuple(float(x) for x in v.split()) for v in vals]
+    tokens = text.replace(")", " ").split()[:n]
+    return [int(t) for t in tokens] if kind == "labelField" else [float(t) for t in tokens]
+
+
+def read_time(case, name):
+    """All fields of time directory name of case, as a dict."""
+    d = os.path.join(case, name)
+    return {f: read_field(os.path.join(d, f)) for f in os.listdir(d)
+            if os.path.isfile(os.path.join(d, f)) and not f.startswith(".")}
+
+
+def material(fields, name):
+    """The values of field name for the material particles (type 0)."""
+    return [v for v, t in zip(fields[name], fields["type"]) if t == 0]
