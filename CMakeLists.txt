@@ -42,16 +42,25 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${GSPH_PLATFORM}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${GSPH_PLATFORM}/lib)
 set(CMAKE_BUILD_RPATH ${GSPH_PLATFORM}/lib)
 
+include(GNUInstallDirs)
+# Installed applications and the library find each other relative to themselves.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
 # The shared library: every physics and I/O piece, one folder per domain.
 file(GLOB_RECURSE GSPH_LIB_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/libsrc/*.C)
 add_library(granularSPH SHARED ${GSPH_LIB_SOURCES})
-target_include_directories(granularSPH PUBLIC ${PROJECT_SOURCE_DIR}/libsrc)
+add_library(granularSPH::granularSPH ALIAS granularSPH)
+set_target_properties(granularSPH PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_include_directories(granularSPH PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/libsrc>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/granularSPH>)
 target_compile_definitions(granularSPH PUBLIC GSPH_DIM=${GSPH_DIM}
     GSPH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(granularSPH PUBLIC Eigen3::Eigen Boost::boost Boost::program_options
     OpenMP::OpenMP_CXX)
 
 # The applications, each in its own folder with its main in <name>.C.
+set(GSPH_APPLICATIONS)
 foreach(app
         solvers/granularSPHFoam
         utilities/preProcessing/particleGen
@@ -60,7 +69,10 @@ foreach(app
     get_filename_component(appName ${app} NAME)
     add_executable(${appName} applications/${app}/${appName}.C)
     target_link_libraries(${appName} PRIVATE granularSPH)
+    list(APPEND GSPH_APPLICATIONS ${appName})
 endforeach()
+
+include(cmake/Install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

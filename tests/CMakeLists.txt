@@ -24,6 +24,6 @@ foreach(caseTest ${GSPH_CASE_TESTS})
     add_test(NAME case.${caseName}
         COMMAND ${GSPH_CASE_PYTHON} ${caseTest})
     set_tests_properties(case.${caseName} PROPERTIES
-        ENVIRONMENT "GSPH_BIN=${GSPH_PLATFORM}/bin;GSPH_ROOT=${PROJECT_SOURCE_DIR};OMP_NUM_THREADS=1"
+        ENVIRONMENT "GSPH_BIN=${GSPH_PLATFORM}/bin;GSPH_ROOT=${PROJECT_SOURCE_DIR};GSPH_BUILD=${CMAKE_BINARY_DIR};OMP_NUM_THREADS=1"
         TIMEOUT 900)
 endforeach()

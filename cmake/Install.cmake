@@ -1,0 +1,68 @@
+# What `cmake --install` and the .deb package put where (GNU layout under the
+# prefix):
+#   bin/                          the applications
+#   lib/                          libgranularSPH.so (with its version links)
+#   include/granularSPH/          the library's headers, by domain as in libsrc/
+#   lib/cmake/granularSPH/        granularSPHConfig.cmake: find_package(granularSPH)
+#                                 gives the target granularSPH::granularSPH
+#   share/granularSPH/etc/bashrc  the environment file
+#   share/granularSPH/bin/        RunFunctions, CleanFunctions, gsphFields.py
+#   share/granularSPH/tutorials/  the tutorials, without results
+include(CMakePackageConfigHelpers)
+
+set(GSPH_SHARE ${CMAKE_INSTALL_DATADIR}/granularSPH)
+set(GSPH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/granularSPH)
+
+install(TARGETS granularSPH EXPORT granularSPHTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/granularSPH)
+install(TARGETS ${GSPH_APPLICATIONS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/libsrc/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/granularSPH
+    FILES_MATCHING PATTERN "*.H")
+install(EXPORT granularSPHTargets NAMESPACE granularSPH:: DESTINATION ${GSPH_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/granularSPHConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/granularSPHConfig.cmake INSTALL_DESTINATION ${GSPH_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/granularSPHConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/granularSPHConfig.cmake ${PROJECT_BINARY_DIR}/granularSPHConfigVersion.cmake
+    DESTINATION ${GSPH_CMAKE_DIR})
+
+install(FILES ${PROJECT_SOURCE_DIR}/etc/bashrc DESTINATION ${GSPH_SHARE}/etc)
+install(FILES ${PROJECT_SOURCE_DIR}/bin/RunFunctions ${PROJECT_SOURCE_DIR}/bin/CleanFunctions
+    DESTINATION ${GSPH_SHARE}/bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/bin/gsphFields.py DESTINATION ${GSPH_SHARE}/bin)
+# The tutorials as shipped: every tracked file, none of the results a run
+# leaves in the source tree (the same patterns as .gitignore).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials DESTINATION ${GSPH_SHARE} USE_SOURCE_PERMISSIONS
+    PATTERN "[0-9]*" EXCLUDE
+    PATTERN "VTK" EXCLUDE
+    PATTERN "postProcessing" EXCLUDE
+    PATTERN "log.*" EXCLUDE
+    PATTERN "runs" EXCLUDE
+    PATTERN "spacing0.00*" EXCLUDE
+    PATTERN "treatmentStudy.run" EXCLUDE
+    PATTERN "particleProperties" EXCLUDE
+    PATTERN "__pycache__" EXCLUDE
+    PATTERN ".*.tmp.*" EXCLUDE)
+# The a = 3.2 reference surfaces are results that ship: numbered folders inside reference/.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials/granularDamBreak/a3.2/reference/
+    DESTINATION ${GSPH_SHARE}/tutorials/granularDamBreak/a3.2/reference)
+
+# The .deb package (cpack -G DEB in the build folder), from the same rules.
+set(CPACK_PACKAGE_NAME granularsph)
+set(CPACK_PACKAGE_VENDOR "granularSPH")
+set(CPACK_PACKAGE_CONTACT "granularSPH developers <granularsph@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "SPH solver for dense granular flows with the mu(I) rheology, used like OpenFOAM")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# Run-time: the shared libraries the binaries link, as dpkg-shlibdeps finds
+# them (the C++ runtime, OpenMP, Boost program_options); gnuplot for the
+# plots and python3 for the tutorials' scripts; and for find_package from
+# another project, the Eigen and Boost headers the library's headers include.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "gnuplot-nox | gnuplot, python3, libeigen3-dev, libboost-dev, libboost-program-options-dev")
+include(CPack)

@@ -1,0 +1,116 @@
+"""The installation, as a user gets it:
+  1. `cmake --install` of the Release build into a temporary prefix puts the
+     applications in bin/, the library and its package config in lib/, the
+     headers in include/granularSPH/ and the environment file, RunFunctions,
+     CleanFunctions and the tutorials (without results) in share/granularSPH/;
+  2. another CMake project (tests/installed) finds it with
+     find_package(granularSPH), links granularSPH::granularSPH and runs;
+  3. with the installed etc/bashrc sourced, a tutorial copied out of the
+     installation runs from its Allrun (the installed applications, found on
+     PATH) and its Allclean leaves it as it was copied;
+  4. cpack builds the .deb from the same rules: it holds the same files under
+     /usr, declares its Debian dependencies (the shared libraries the
+     binaries link, found by dpkg-shlibdeps, and gnuplot, python3 and the
+     headers' packages), and, unpacked into a throw-away root, its solver runs."""
+
+import os
+import shutil
+import subprocess
+import tempfile
+
+from gsphcase import ROOT, check, fail, files_of, same_time_directory, set_entry
+
+BUILD = os.environ.get("GSPH_BUILD", os.path.join(ROOT, "build"))
+
+
+def sh(command, cwd=None, env=None):
+    """Run a shell command; fail with its output unless it exits 0; return its output."""
+    proc = subprocess.run(["bash", "-c", command], cwd=cwd, env=env, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, timeout=600)
+    out = proc.stdout.decode(errors="replace")
+    if proc.returncode != 0:
+        print(out[-3000:])
+        fail("'%s' exited %d" % (command, proc.returncode))
+    return out
+
+
+def clean_env():
+    """The environment without this project's variables (a fresh shell)."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("GSPH_")}
+    env["PATH"] = "/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin"
+    env["OMP_NUM_THREADS"] = "1"
+    return env
+
+
+def main():
+    top = tempfile.mkdtemp(prefix="gsph_install_")
+    prefix = os.path.join(top, "prefix")
+
+    # 1. cmake --install
+    sh("cmake --install '%s' --prefix '%s'" % (BUILD, prefix))
+    for path in ("bin/granularSPHFoam", "bin/particleGen", "bin/surfaceSample", "bin/rsmCompare",
+                 "lib/libgranularSPH.so", "lib/cmake/granularSPH/granularSPHConfig.cmake",
+                 "lib/cmake/granularSPH/granularSPHTargets.cmake", "include/granularSPH/sph/SphSystem.H",
+                 "include/granularSPH/core/Dimension.H", "share/granularSPH/etc/bashrc",
+                 "share/granularSPH/bin/RunFunctions", "share/granularSPH/bin/CleanFunctions",
+                 "share/granularSPH/bin/gsphFields.py",
+                 "share/granularSPH/tutorials/granularDamBreak/a3.2/Allrun",
+                 "share/granularSPH/tutorials/granularDamBreak/a3.2/reference/surfaceSample/deposit.dat"):
+        check(os.path.exists(os.path.join(prefix, path)), "installed %s" % path)
+    tutorials = os.path.join(prefix, "share", "granularSPH", "tutorials")
+    shipped = files_of(tutorials)
+    leftovers = [f for f in shipped if "/log." in f or "/VTK/" in f or "/runs/" in f
+                 or (f.split("/")[-2][:1].isdigit() and "/reference/" not in f)]
+    check(not leftovers, "the installed tutorials hold no results (%s)" % " ".join(leftovers[:5]))
+
+    # 2. an external project
+    external = os.path.join(top, "external")
+    sh("cmake -S '%s' -B '%s' -DCMAKE_PREFIX_PATH='%s' -DCMAKE_BUILD_TYPE=Release > /dev/null"
+       % (os.path.join(ROOT, "tests", "installed"), external, prefix))
+    sh("cmake --build '%s' > /dev/null" % external)
+    out = sh("'%s'" % os.path.join(external, "kernelSum"))
+    print(out.strip())
+    check("sum of W V" in out, "an external project built against the installation runs")
+
+    # 3. a tutorial copied out of the installation, run with the installed environment
+    run_dir = os.path.join(top, "run")
+    case = os.path.join(run_dir, "myCollapse")
+    shutil.copytree(os.path.join(tutorials, "granularDamBreak", "a3.2"), case)
+    set_entry(case, "system/particleGenDict", "spacing", "0.008")
+    pristine = os.path.join(top, "pristine")
+    shutil.copytree(case, pristine)
+    bashrc = os.path.join(prefix, "share", "granularSPH", "etc", "bashrc")
+    env = clean_env()
+    out = sh(". '%s' && command -v granularSPHFoam && ./Allrun" % bashrc, cwd=case, env=env)
+    check(os.path.join(prefix, "bin", "granularSPHFoam") in out,
+          "the installed environment puts the installed applications on PATH")
+    check(os.path.isfile(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")),
+          "the copied tutorial ran its Allrun to the RSM table")
+    sh(". '%s' && ./Allclean" % bashrc, cwd=case, env=env)
+    check(files_of(case) == files_of(pristine), "Allclean leaves the copied tutorial as it was copied")
+    same_time_directory(pristine, case, "the cleaned tutorial")
+
+    # 4. the .deb
+    packages = os.path.join(top, "package")
+    sh("cpack -G DEB -B '%s' --config '%s' > /dev/null" % (packages, os.path.join(BUILD, "CPackConfig.cmake")))
+    debs = [f for f in os.listdir(packages) if f.startswith("granularsph_") and f.endswith(".deb")]
+    check(len(debs) == 1, "cpack built one package (%s)" % " ".join(debs))
+    deb = os.path.join(packages, debs[0])
+    contents = sh("dpkg-deb -c '%s'" % deb)
+    for path in ("./usr/bin/granularSPHFoam", "./usr/lib/libgranularSPH.so", "./usr/lib/cmake/granularSPH/",
+                 "./usr/include/granularSPH/sph/SphSystem.H", "./usr/share/granularSPH/etc/bashrc",
+                 "./usr/share/granularSPH/tutorials/granularDamBreak/a3.2/Allrun"):
+        check(path in contents, "the package holds %s" % path)
+    depends = sh("dpkg-deb -f '%s' Depends" % deb).strip()
+    print("Depends: " + depends)
+    for dep in ("libstdc++6", "libgomp1", "libboost-program-options", "gnuplot", "python3", "libeigen3-dev"):
+        check(dep in depends, "the package depends on %s" % dep)
+    root = os.path.join(top, "root")
+    sh("dpkg-deb -x '%s' '%s'" % (deb, root))
+    out = sh("'%s' -help" % os.path.join(root, "usr", "bin", "granularSPHFoam"), env=clean_env())
+    check("granularSPHFoam" in out, "the packaged solver runs from the unpacked root")
+    shutil.rmtree(top, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
