@@ -201,6 +201,31 @@ std::optional<scalar> FailureLine::at(scalar x) const
 }
 
 
+std::optional<scalar> FailureLine::angle(scalar lower, scalar upper) const
+{
+    if (segments_.empty() || segments_.front().x.front() > 0 || segments_.front().h.front() <= 0)
+    {
+        return std::nullopt;
+    }
+    const Segment& wedge = segments_.front();
+    const scalar top = wedge.h.front();
+    scalar n = 0, sx = 0, sh = 0, sxx = 0, sxh = 0;
+    for (std::size_t i = 0; i < wedge.x.size(); ++i)
+    {
+        if (wedge.h[i] < lower*top || wedge.h[i] > upper*top) continue;
+        n += 1;
+        sx += wedge.x[i];
+        sh += wedge.h[i];
+        sxx += wedge.x[i]*wedge.x[i];
+        sxh += wedge.x[i]*wedge.h[i];
+    }
+    const scalar spread = n*sxx - sx*sx;
+    if (n < 3 || !(spread > 0)) return std::nullopt;
+    const scalar slope = (n*sxh - sx*sh)/spread;
+    return std::atan(-slope)*180/std::acos(scalar(-1));
+}
+
+
 std::string FailureLine::text(const std::string& header) const
 {
     std::ostringstream out;

@@ -69,6 +69,13 @@ public:
     //- The height at x, linear within a segment; none where no segment covers x.
     std::optional<scalar> at(scalar x) const;
 
+    //- The angle of the failure surface in degrees from the horizontal: the
+    //- least-squares slope of the segment that starts at the back wall, over
+    //- its stations between the fractions lower and upper of its height there
+    //- (the wedge's flank, without its top and toe); none without such a
+    //- segment or with fewer than three such stations.
+    std::optional<scalar> angle(scalar lower = 0.2, scalar upper = 0.8) const;
+
     //- The line as "x h" lines under the '#' comment lines of header, a blank line between segments.
     std::string text(const std::string& header) const;
 

@@ -33,10 +33,13 @@ constexpr scalar materialFront = 0.3;
 //- Toe of the wedge on the bed.
 constexpr scalar wedgeToe = 0.2;
 
-//- The static wedge: 0.12 at the back wall down to the bed at the toe.
-scalar wedge(scalar x)
+//- Height of the static wedge at the back wall.
+constexpr scalar wedgeHeight = 0.12;
+
+//- The static wedge: wedgeHeight at the back wall down to the bed at the toe.
+scalar wedge(scalar x, scalar toe = wedgeToe)
 {
-    return x < wedgeToe ? 0.12*(1 - x/wedgeToe) : 0;
+    return x < toe ? wedgeHeight*(1 - x/toe) : 0;
 }
 
 //- The surface of the material over the wedge: 0.25 at the back wall down to 0.05 at the front.
@@ -58,7 +61,7 @@ struct Particles : LatticeParticles
 //- Material on a square lattice of spacing s up to the surface, static below the
 //  wedge and moving above it, each position moved by up to jitter spacings; on a
 //  floor and against a back wall of boundary particles.
-Particles wedgeUnderFlow(scalar jitter)
+Particles wedgeUnderFlow(scalar jitter, scalar toe = wedgeToe)
 {
     std::mt19937 random(7);
     std::uniform_real_distribution<scalar> offset(-jitter*s, jitter*s);
@@ -73,7 +76,7 @@ Particles wedgeUnderFlow(scalar jitter)
             const scalar xj = x + offset(random);
             const scalar yj = (j + 0.5)*s + offset(random);
             // Static where the particle's centre is under the wedge.
-            p.add(xj, yj, ParticleType::material, yj <= wedge(xj));
+            p.add(xj, yj, ParticleType::material, yj <= wedge(xj, toe));
         }
     }
     p.addFloor(s, -3, columns + 10);
@@ -105,6 +108,33 @@ void expectWedge(const FailureLine& line)
 TEST(FailureLine, FollowsAStaticWedgeUnderMovingMaterial)
 {
     expectWedge(wedgeUnderFlow(0).line());
+}
+
+// The angle of the failure surface is the wedge's flank, on a lattice and on a
+// jittered one, for a shallow (31 deg) and a steep (58 deg) wedge: within 2 deg
+// (the line is known to one spacing in ten over the fitted flank).
+TEST(FailureLine, AngleIsTheSlopeOfTheWedgesFlank)
+{
+    const scalar radians = 180/std::acos(scalar(-1));
+    for (const scalar toe : {wedgeToe, 0.075})
+    {
+        const scalar exact = std::atan(wedgeHeight/toe)*radians;
+        for (const scalar jitter : {0.0, 0.2})
+        {
+            const auto angle = wedgeUnderFlow(jitter, toe).line().angle();
+            ASSERT_TRUE(angle.has_value()) << "toe " << toe << ", jitter " << jitter;
+            EXPECT_NEAR(exact, *angle, 2.0) << "toe " << toe << ", jitter " << jitter;
+        }
+    }
+}
+
+// No wedge against the back wall, no angle.
+TEST(FailureLine, NoWedgeAtTheBackWallGivesNoAngle)
+{
+    Particles p;
+    for (int i = 0; i < 20; ++i) p.add((i + 0.5)*s, 0.5*s, ParticleType::material, false);
+    p.addFloor(s, -3, 30);
+    EXPECT_FALSE(p.line().angle().has_value());
 }
 
 

@@ -19,7 +19,8 @@
 // -noPlots, postProcessing/plots/surfaces.png and frontHeight.png with gnuplot,
 // each next to the gnuplot script (.gp) that made it.
 // At the written time nearest to each snapshot time it writes the failure line
-// to postProcessing/surfaceSample/<time>/failureLine.dat and, unless -noPlots,
+// and the angle of the failure surface (FailureLine::angle) to
+// postProcessing/surfaceSample/<time>/failureLine.dat and, unless -noPlots,
 // postProcessing/plots/particles_<time>.png: the particles coloured by speed,
 // the static ones marked, and the failure line.
 // Once the final time of the case is sampled it writes the deposit, its runout
@@ -320,13 +321,21 @@ void snapshot
            << " tau_c), nearest written time to " << requested << " s\n"
            << "bins of " << s.binWidth << " m from x = " << s.origin[0]
            << " m, h above y = " << s.origin[dim - 1] << " m; " << line.segments().size()
-           << " segment(s), separated by a blank line\n"
+           << " segment(s), separated by a blank line\n";
+    const std::optional<scalar> angle = line.angle();
+    std::ostringstream angleText;
+    angleText.imbue(std::locale::classic());
+    if (angle) angleText << std::setprecision(3) << *angle << " deg";
+    else angleText << "none (no static wedge against the back wall)";
+    header << "failure surface angle " << angleText.str()
+           << " from the horizontal (least-squares slope of the wedge's flank, between 20 and 80 % of its height at the back wall)\n"
            << "x (m)  h (m)";
     const fs::path file = sampleDir(caseDir, timeName)/"failureLine.dat";
     fs::create_directories(file.parent_path());
     AtomicDirectory::writeFileAtomic(file, line.text(header.str()));
     std::cout << "Snapshot " << requested << " s: time " << timeName << " (" << time.time/s.scales.tauC()
-              << " tau_c), failure line of " << line.segments().size() << " segment(s)\nWrote "
+              << " tau_c), failure line of " << line.segments().size() << " segment(s), failure surface angle "
+              << angleText.str() << "\nWrote "
               << file.string() << "\n";
     if (gnuplot)
     {
