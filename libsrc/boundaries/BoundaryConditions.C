@@ -11,7 +11,7 @@ namespace gsph
 
 BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet& initial)
 {
-    dict.checkKeys({"boundaries", "periodic", "domain"});
+    dict.checkKeys({"boundaries", "periodic", "symmetryPlane", "domain"});
     if (dict.found("boundaries"))
     {
         const Dictionary& groups = dict.subDict("boundaries");
@@ -48,9 +48,10 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
                     periodic.where(axes[d])
                 );
             }
-            periodic_.setPeriodic(d, range[0], range[1]);
+            halo_.setPeriodic(d, range[0], range[1]);
         }
     }
+    if (dict.found("symmetryPlane")) readSymmetryPlanes(dict.subDict("symmetryPlane"), initial);
     defaultDomain(initial);
     if (dict.found("domain"))
     {
@@ -62,6 +63,49 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
         {
             throw FatalError("domain max must exceed min in every direction", domain.where("max"));
         }
+    }
+}
+
+void BoundaryConditions::readSymmetryPlanes(const Dictionary& planes, const ParticleSet& initial)
+{
+    const std::vector<std::string> axes{"x", "y", "z"};
+    planes.checkKeys(std::vector<std::string>(axes.begin(), axes.begin() + dim));
+    for (int d = 0; d < dim; ++d)
+    {
+        if (!planes.found(axes[d])) continue;
+        const scalar plane = planes.get<double>(axes[d]);
+        size_t above = 0;
+        size_t below = 0;
+        for (size_t i = 0; i < initial.nReal(); ++i)
+        {
+            if (initial.position[i][d] > plane) ++above;
+            else if (initial.position[i][d] < plane) ++below;
+            else
+            {
+                throw FatalError
+                (
+                    "particle " + std::to_string(initial.id[i]) + " lies on the symmetry plane "
+                  + axes[d] + " = " + std::to_string(plane) + "; particles sit half a spacing off it",
+                    planes.where(axes[d])
+                );
+            }
+        }
+        if (above > 0 && below > 0)
+        {
+            throw FatalError
+            (
+                "particles lie on both sides of the symmetry plane " + axes[d] + " = " + std::to_string(plane)
+              + " (" + std::to_string(below) + " below, " + std::to_string(above)
+              + " above); the plane bounds the domain, with the particles on one side",
+                planes.where(axes[d])
+            );
+        }
+        if (halo_.periodic(d))
+        {
+            throw FatalError("direction " + axes[d] + " is periodic; it cannot have a symmetry plane too",
+                             planes.where(axes[d]));
+        }
+        halo_.setSymmetryPlane(d, plane, above > 0 ? 1 : -1);
     }
 }
 
@@ -163,7 +207,7 @@ long BoundaryConditions::escaped(const ParticleSet& particles) const
         const Vector& x = particles.position[i];
         for (int d = 0; d < dim; ++d)
         {
-            if (periodic_.periodic(d)) continue;
+            if (halo_.periodic(d)) continue;
             if (!(x[d] >= domainMin_[d] && x[d] <= domainMax_[d])) return static_cast<long>(i);
         }
     }
@@ -180,10 +224,12 @@ size_t BoundaryConditions::leaked(const ParticleSet& particles) const
         bool outside = false;
         for (int d = 0; d < dim; ++d)
         {
-            if (periodic_.periodic(d)) continue;
-            // The last direction is 'up': material above the walls has not leaked.
+            if (halo_.periodic(d)) continue;
+            // The last direction is 'up': material above the walls has not
+            // leaked; nor has material on the open side of a symmetry plane.
             const bool above = d == dim - 1;
-            if (x[d] < wallMin_[d] || (!above && x[d] > wallMax_[d])) outside = true;
+            const int side = halo_.symmetrySide(d);
+            if ((side != 1 && x[d] < wallMin_[d]) || (!above && side != -1 && x[d] > wallMax_[d])) outside = true;
         }
         if (outside) ++count;
     }

@@ -1,11 +1,11 @@
 #pragma once
 // The boundary groups of a case (constant/boundaryProperties): their motion
-// and wall condition, the periodic directions and the domain outside which a
-// particle has escaped.
+// and wall condition, the periodic directions and symmetry planes (the halo)
+// and the domain outside which a particle has escaped.
 
 #include "boundaries/BoundaryMotion.H"
 #include "boundaries/WallFriction.H"
-#include "neighbours/PeriodicHalo.H"
+#include "neighbours/Halo.H"
 
 #include <vector>
 
@@ -15,7 +15,7 @@ namespace gsph
 class Dictionary;
 class ParticleSet;
 
-//- Every boundary group's motion, periodicity and the domain box.
+//- Every boundary group's motion, the periodic directions and symmetry planes, and the domain box.
 class BoundaryConditions
 {
 public:
@@ -28,8 +28,8 @@ public:
     //- Remove the particles of groups removed by time t; true if any was removed.
     bool removeGroups(ParticleSet& particles, scalar t) const;
 
-    //- The periodic directions.
-    const PeriodicHalo& periodic() const { return periodic_; }
+    //- The periodic directions and symmetry planes.
+    const Halo& halo() const { return halo_; }
 
     //- Index of the first real particle outside the domain box, or -1.
     long escaped(const ParticleSet& particles) const;
@@ -59,12 +59,16 @@ private:
     //- Set the domain box to the initial particles' box grown by half its size.
     void defaultDomain(const ParticleSet& initial);
 
+    //- Read the symmetry planes (symmetryPlane { x 0; }): every initial particle
+    //- must lie on one side of each.
+    void readSymmetryPlanes(const Dictionary& planes, const ParticleSet& initial);
+
     //- Motion of each listed group.
     std::vector<BoundaryMotion> motions_;
     //- Wall condition of each listed group (as motions_).
     std::vector<WallFriction> frictions_;
-    //- Periodic directions.
-    PeriodicHalo periodic_;
+    //- Periodic directions and symmetry planes.
+    Halo halo_;
     //- Lower corner of the domain box.
     Vector domainMin_ = Vector::Constant(-1e30);
     //- Upper corner of the domain box.

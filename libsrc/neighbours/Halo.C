@@ -1,4 +1,4 @@
-#include "neighbours/PeriodicHalo.H"
+#include "neighbours/Halo.H"
 
 #include "core/FatalError.H"
 
@@ -9,7 +9,7 @@
 namespace gsph
 {
 
-void PeriodicHalo::setPeriodic(int d, scalar lo, scalar hi)
+void Halo::setPeriodic(int d, scalar lo, scalar hi)
 {
     if (!(hi > lo))
     {
@@ -19,39 +19,72 @@ void PeriodicHalo::setPeriodic(int d, scalar lo, scalar hi)
           + std::to_string(lo) + ", " + std::to_string(hi) + "]"
         );
     }
+    if (side_[d] != 0)
+    {
+        throw FatalError("direction " + std::to_string(d) + " cannot be both periodic and a symmetry plane's");
+    }
     periodic_[d] = true;
     lo_[d] = lo;
     hi_[d] = hi;
 }
 
-bool PeriodicHalo::any() const
+void Halo::setSymmetryPlane(int d, scalar plane, int side)
+{
+    if (side != 1 && side != -1)
+    {
+        throw FatalError("the side of a symmetry plane is +1 or -1, found " + std::to_string(side));
+    }
+    if (periodic_[d])
+    {
+        throw FatalError("direction " + std::to_string(d) + " cannot be both periodic and a symmetry plane's");
+    }
+    side_[d] = side;
+    plane_[d] = plane;
+}
+
+bool Halo::any() const
 {
     for (int d = 0; d < dim; ++d)
     {
-        if (periodic_[d]) return true;
+        if (periodic_[d] || side_[d] != 0) return true;
     }
     return false;
 }
 
-void PeriodicHalo::wrap(ParticleSet& particles) const
+void Halo::wrap(ParticleSet& particles) const
 {
     for (int d = 0; d < dim; ++d)
     {
-        if (!periodic_[d]) continue;
-        const scalar length = hi_[d] - lo_[d];
-        for (size_t i = 0; i < particles.nReal(); ++i)
+        if (periodic_[d])
         {
-            scalar& x = particles.position[i][d];
-            if (x < lo_[d] || x >= hi_[d])
+            const scalar length = hi_[d] - lo_[d];
+            for (size_t i = 0; i < particles.nReal(); ++i)
             {
-                x -= std::floor((x - lo_[d])/length)*length;
-                if (x >= hi_[d]) x -= length;
+                scalar& x = particles.position[i][d];
+                if (x < lo_[d] || x >= hi_[d])
+                {
+                    x -= std::floor((x - lo_[d])/length)*length;
+                    if (x >= hi_[d]) x -= length;
+                }
+            }
+        }
+        if (side_[d] != 0)
+        {
+            // A particle across the plane is replaced by its mirror image,
+            // which is where the symmetric flow has it.
+            Vector signs = Vector::Ones();
+            signs[d] = -1;
+            Vector offset = Vector::Zero();
+            offset[d] = 2*plane_[d];
+            for (size_t i = 0; i < particles.nReal(); ++i)
+            {
+                if ((particles.position[i][d] - plane_[d])*side_[d] < 0) particles.mapReal(i, signs, offset);
             }
         }
     }
 }
 
-void PeriodicHalo::build(ParticleSet& particles, scalar width) const
+void Halo::build(ParticleSet& particles, scalar width) const
 {
     for (int d = 0; d < dim; ++d)
     {
@@ -67,31 +100,47 @@ void PeriodicHalo::build(ParticleSet& particles, scalar width) const
     }
     particles.clearHalo();
     const size_t n = particles.nReal();
+    // Each copy is (reflection signs, shift); one per combination of the
+    // directions in which the particle is near a side: faces, edges, corners.
+    struct Map
+    {
+        Vector signs;
+        Vector offset;
+    };
+    std::vector<Map> maps;
     for (size_t i = 0; i < n; ++i)
     {
-        // Every combination of shifts (-L, 0, +L) in the periodic directions
-        // that puts a copy within width of the box: faces, edges and corners.
-        std::vector<Vector> shifts{Vector::Zero()};
+        maps.assign(1, Map{Vector::Ones(), Vector::Zero()});
         for (int d = 0; d < dim; ++d)
         {
-            if (!periodic_[d]) continue;
-            const scalar length = hi_[d] - lo_[d];
             const scalar x = particles.position[i][d];
-            scalar shift = 0;
-            if (x < lo_[d] + width) shift = length;
-            else if (x >= hi_[d] - width) shift = -length;
-            if (shift == 0) continue;
-            const size_t existing = shifts.size();
+            scalar sign = 1;
+            scalar offset = 0;
+            if (periodic_[d])
+            {
+                const scalar length = hi_[d] - lo_[d];
+                if (x < lo_[d] + width) offset = length;
+                else if (x >= hi_[d] - width) offset = -length;
+                else continue;
+            }
+            else if (side_[d] != 0 && std::abs(x - plane_[d]) < width)
+            {
+                sign = -1;
+                offset = 2*plane_[d];
+            }
+            else continue;
+            const size_t existing = maps.size();
             for (size_t k = 0; k < existing; ++k)
             {
-                Vector s = shifts[k];
-                s[d] = shift;
-                shifts.push_back(s);
+                Map m = maps[k];
+                m.signs[d] = sign;
+                m.offset[d] = offset;
+                maps.push_back(m);
             }
         }
-        for (size_t k = 1; k < shifts.size(); ++k)
+        for (size_t k = 1; k < maps.size(); ++k)
         {
-            particles.appendHalo(static_cast<int>(i), shifts[k]);
+            particles.appendHalo(static_cast<int>(i), maps[k].signs, maps[k].offset);
         }
     }
 }

@@ -1,7 +1,10 @@
 #pragma once
-// Periodic directions through halo (ghost) copies: particles near one side of
-// a periodic box are copied, shifted by the box length, beyond the other side.
-// The same mechanism serves a future domain decomposition.
+// The halo: copies of the particles near a side of the domain that the pair
+// loops see beyond it, one mechanism for every kind of copy. A periodic
+// direction copies the particles near one side, shifted by the box length,
+// beyond the other; a symmetry plane (OpenFOAM's symmetryPlane) copies the
+// particles near it as their mirror images, velocities and tensors reflected.
+// A future processor boundary adds its copies the same way.
 
 #include "core/Dimension.H"
 #include "particles/ParticleSet.H"
@@ -11,26 +14,39 @@
 namespace gsph
 {
 
-//- Periodicity of the domain and the halo it needs.
-class PeriodicHalo
+//- The periodic directions and symmetry planes of the domain and the halo they need.
+class Halo
 {
 public:
-    //- No periodic direction.
-    PeriodicHalo() = default;
+    //- No periodic direction, no symmetry plane.
+    Halo() = default;
 
     //- Make direction d periodic over [lo, hi).
     void setPeriodic(int d, scalar lo, scalar hi);
 
-    //- True if any direction is periodic.
+    //- A symmetry plane normal to direction d at x_d = plane, the particles on
+    //- the side of sign side (+1: x_d > plane, -1: x_d < plane).
+    void setSymmetryPlane(int d, scalar plane, int side);
+
+    //- True if any direction is periodic or has a symmetry plane.
     bool any() const;
 
     //- True if direction d is periodic.
     bool periodic(int d) const { return periodic_[d]; }
 
-    //- Move real particles that left a periodic box back inside.
+    //- The side (+1 or -1) of the particles of direction d's symmetry plane; 0 for none.
+    int symmetrySide(int d) const { return side_[d]; }
+
+    //- Position of direction d's symmetry plane.
+    scalar symmetryPlane(int d) const { return plane_[d]; }
+
+    //- Bring real particles back inside: those that left a periodic box
+    //- through the other side, those that crossed a symmetry plane as their
+    //- mirror images.
     void wrap(ParticleSet& particles) const;
 
-    //- Rebuild the halo copies of every real particle within width of a periodic side.
+    //- Rebuild the halo copies of every real particle within width of a
+    //- periodic side or a symmetry plane (edges and corners included).
     void build(ParticleSet& particles, scalar width) const;
 
 private:
@@ -40,6 +56,10 @@ private:
     Vector lo_ = Vector::Zero();
     //- Upper bound of each periodic direction.
     Vector hi_ = Vector::Zero();
+    //- Side of the particles of each direction's symmetry plane (0: none).
+    std::array<int, dim> side_{};
+    //- Position of each direction's symmetry plane.
+    Vector plane_ = Vector::Zero();
 };
 
 } // namespace gsph

@@ -57,6 +57,7 @@ void ParticleSet::resize(size_t n)
 {
     nReal_ = n;
     haloSource_.clear();
+    haloSigns_.clear();
     haloOffset_.clear();
     position.resize(n, Vector::Zero());
     velocity.resize(n, Vector::Zero());
@@ -68,13 +69,30 @@ void ParticleSet::resize(size_t n)
     for (auto& e : extra) e.resize(n, 0.0);
 }
 
-int ParticleSet::addExtra(const std::string& name)
+int ParticleSet::addExtra(const std::string& name, const std::vector<int>& axes)
 {
+    extraAxes.resize(extra.size());
     const auto found = std::find(extraNames.begin(), extraNames.end(), name);
-    if (found != extraNames.end()) return static_cast<int>(found - extraNames.begin());
+    if (found != extraNames.end())
+    {
+        const auto k = static_cast<size_t>(found - extraNames.begin());
+        extraAxes[k] = axes;
+        return static_cast<int>(k);
+    }
     extraNames.push_back(name);
     extra.emplace_back(size(), 0.0);
+    extraAxes.push_back(axes);
     return static_cast<int>(extra.size()) - 1;
+}
+
+scalar ParticleSet::extraSign(size_t e, const Vector& signs) const
+{
+    scalar sign = 1;
+    if (e < extraAxes.size())
+    {
+        for (const int d : extraAxes[e]) sign *= signs[d];
+    }
+    return sign;
 }
 
 void ParticleSet::permute(const std::vector<int>& order)
@@ -94,21 +112,23 @@ void ParticleSet::clearHalo()
 {
     forEachField([&](auto& field) { field.resize(nReal_); });
     haloSource_.clear();
+    haloSigns_.clear();
     haloOffset_.clear();
 }
 
-void ParticleSet::appendHalo(int source, const Vector& offset)
+void ParticleSet::appendHalo(int source, const Vector& signs, const Vector& offset)
 {
     haloSource_.push_back(source);
+    haloSigns_.push_back(signs);
     haloOffset_.push_back(offset);
-    position.push_back(position[source] + offset);
-    velocity.push_back(velocity[source]);
+    position.push_back(signs.cwiseProduct(position[source]) + offset);
+    velocity.push_back(signs.cwiseProduct(velocity[source]));
     density.push_back(density[source]);
     mass.push_back(mass[source]);
     type.push_back(type[source]);
     group.push_back(group[source]);
     id.push_back(id[source]);
-    for (auto& e : extra) e.push_back(e[source]);
+    for (size_t e = 0; e < extra.size(); ++e) extra[e].push_back(extraSign(e, signs)*extra[e][source]);
 }
 
 void ParticleSet::updateHalo()
@@ -117,11 +137,19 @@ void ParticleSet::updateHalo()
     {
         const size_t i = nReal_ + k;
         const int s = haloSource_[k];
-        position[i] = position[s] + haloOffset_[k];
-        velocity[i] = velocity[s];
+        const Vector& signs = haloSigns_[k];
+        position[i] = signs.cwiseProduct(position[s]) + haloOffset_[k];
+        velocity[i] = signs.cwiseProduct(velocity[s]);
         density[i] = density[s];
-        for (auto& e : extra) e[i] = e[s];
+        for (size_t e = 0; e < extra.size(); ++e) extra[e][i] = extraSign(e, signs)*extra[e][s];
     }
+}
+
+void ParticleSet::mapReal(size_t i, const Vector& signs, const Vector& offset)
+{
+    position[i] = signs.cwiseProduct(position[i]) + offset;
+    velocity[i] = signs.cwiseProduct(velocity[i]);
+    for (size_t e = 0; e < extra.size(); ++e) extra[e][i] *= extraSign(e, signs);
 }
 
 size_t ParticleSet::nMaterial() const

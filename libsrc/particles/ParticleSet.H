@@ -1,6 +1,8 @@
 #pragma once
 // Structure-of-arrays particle fields: material and boundary particles in one
-// set, real particles first, then periodic halo copies.
+// set, real particles first, then halo copies (periodic images and mirror
+// images across symmetry planes), each its source seen through a reflection
+// and a shift: x' = S x + b with S = diag(signs), signs +1 or -1 per axis.
 
 #include "core/Dimension.H"
 #include "io/FieldData.H"
@@ -34,6 +36,10 @@ public:
     std::vector<std::vector<scalar>> extra;
     //- Names of the extra state fields.
     std::vector<std::string> extraNames;
+    //- The axes of each extra field as a tensor component (empty for a scalar,
+    //- {0} for an x component, {0, 1} for an xy one): a reflection of axis d
+    //- flips its sign once for every time d appears.
+    std::vector<std::vector<int>> extraAxes;
 
     //- Number of real (non-halo) particles.
     size_t nReal() const { return nReal_; }
@@ -44,8 +50,9 @@ public:
     //- Resize every field to n real particles and no halo.
     void resize(size_t n);
 
-    //- Add an extra state field (zero-initialised) and return its index.
-    int addExtra(const std::string& name);
+    //- Add an extra state field (zero-initialised) as a component along axes,
+    //- or give an existing one those axes, and return its index.
+    int addExtra(const std::string& name, const std::vector<int>& axes = {});
 
     //- Reorder the real particles: new particle k is old particle order[k]. Drops the halo.
     void permute(const std::vector<int>& order);
@@ -56,17 +63,24 @@ public:
     //- Drop the halo copies.
     void clearHalo();
 
-    //- Append a halo copy of real particle source, shifted by offset.
-    void appendHalo(int source, const Vector& offset);
+    //- Append a halo copy of real particle source seen through the reflection
+    //- signs and then shifted by offset.
+    void appendHalo(int source, const Vector& signs, const Vector& offset);
 
-    //- Refresh the halo copies from their sources (positions shifted again).
+    //- Refresh the halo copies from their sources (positions mapped again).
     void updateHalo();
+
+    //- Map real particle i in place through the reflection signs and the
+    //- shift offset: its position, velocity and extra fields.
+    void mapReal(size_t i, const Vector& signs, const Vector& offset);
 
     //- Source particle of each halo copy.
     const std::vector<int>& haloSource() const { return haloSource_; }
 
     //- Give the halo entries of a derived per-particle field (sized size()) the
-    //- values of their sources; only those of boundary particles if wallsOnly.
+    //- values of their sources seen through the copies' reflections (scalars
+    //- as they are, vectors S v, tensors S T S); only those of boundary
+    //- particles if wallsOnly.
     template<class T>
     void copyToHalo(std::vector<T>& field, bool wallsOnly = false) const
     {
@@ -74,8 +88,20 @@ public:
         {
             const size_t copy = nReal_ + k;
             if (wallsOnly && type[copy] != boundary) continue;
-            field[copy] = field[haloSource_[k]];
+            field[copy] = reflected(field[haloSource_[k]], haloSigns_[k]);
         }
+    }
+
+    //- A scalar seen through a reflection: unchanged.
+    static scalar reflected(scalar value, const Vector&) { return value; }
+
+    //- A vector seen through the reflection signs: S v.
+    static Vector reflected(const Vector& v, const Vector& signs) { return signs.cwiseProduct(v); }
+
+    //- A tensor seen through the reflection signs: S T S.
+    static Tensor reflected(const Tensor& t, const Vector& signs)
+    {
+        return (t.array()*(signs*signs.transpose()).array()).matrix();
     }
 
     //- Number of material particles.
@@ -91,6 +117,9 @@ public:
     static ParticleSet fromFields(const FieldData& fields, const std::string& where);
 
 private:
+    //- The sign extra field e takes under the reflection signs.
+    scalar extraSign(size_t e, const Vector& signs) const;
+
     //- Apply f to every per-particle field (the extra fields included).
     template<class Function>
     void forEachField(Function&& f)
@@ -109,7 +138,9 @@ private:
     size_t nReal_ = 0;
     //- Source index of each halo copy.
     std::vector<int> haloSource_;
-    //- Offset of each halo copy from its source.
+    //- Reflection signs of each halo copy.
+    std::vector<Vector> haloSigns_;
+    //- Shift of each halo copy after its reflection.
     std::vector<Vector> haloOffset_;
 };
 

@@ -209,6 +209,11 @@ int SolverRun::run()
         std::cout << ", side walls " << system.sidewalls()->name() << " " << system.sidewalls()->width()
                   << " m apart";
     }
+    const Halo& halo = system.boundaries().halo();
+    for (int d = 0; d < dim; ++d)
+    {
+        if (halo.symmetrySide(d) != 0) std::cout << ", symmetry plane " << "xyz"[d] << " = " << halo.symmetryPlane(d);
+    }
     std::cout << "\n\n" << std::flush;
 
     system.prepare(t_);

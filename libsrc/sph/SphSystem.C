@@ -105,11 +105,11 @@ void SphSystem::prepare(scalar t, bool forceRebuild)
 void SphSystem::rebuildNeighbours()
 {
     particles_.clearHalo();
-    boundaries_.periodic().wrap(particles_);
+    boundaries_.halo().wrap(particles_);
     sorter_.build(particles_.position, particles_.nReal(), cellSize_);
     particles_.permute(sorter_.sorted());
     slices_ = sorter_.sliceStarts();
-    if (boundaries_.periodic().any()) boundaries_.periodic().build(particles_, cellSize_);
+    if (boundaries_.halo().any()) boundaries_.halo().build(particles_, cellSize_);
     cells_.build(particles_.position, particles_.size(), cellSize_);
     neighbours_.build(cells_, particles_.position, particles_.nReal(), cellSize_);
     if (needsWallPartners()) walls_.build(neighbours_, particles_.type.data(), particles_.nReal());

@@ -78,7 +78,10 @@ StressRelaxation::StressRelaxation(const Dictionary& coeffs, scalar rho0, scalar
 
 void StressRelaxation::initialise(ParticleSet& particles) const
 {
-    for (const auto& name : componentNames()) particles.addExtra(name);
+    // Each component is a tensor component along its two axes (a mirror image flips xy).
+    const auto names = componentNames();
+    const auto& comps = components();
+    for (size_t k = 0; k < names.size(); ++k) particles.addExtra(names[k], {comps[k].first, comps[k].second});
 }
 
 void StressRelaxation::stress

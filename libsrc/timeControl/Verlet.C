@@ -56,10 +56,16 @@ void Verlet::initialise(ParticleSet& particles)
     {
         if (isHistory(present[k])) continue;
         carried_.push_back(static_cast<int>(k));
-        carriedHistory_.push_back(particles.addExtra(historyName(present[k])));
+        const std::vector<int> axes = k < particles.extraAxes.size() ? particles.extraAxes[k] : std::vector<int>{};
+        carriedHistory_.push_back(particles.addExtra(historyName(present[k]), axes));
         particles.extra[carriedHistory_.back()] = particles.extra[k];
     }
-    for (const auto& name : historyNames()) history_.push_back(particles.addExtra(name));
+    // The velocity's level n-1 by component (axis d), then the density's.
+    const auto names = historyNames();
+    for (size_t k = 0; k < names.size(); ++k)
+    {
+        history_.push_back(particles.addExtra(names[k], k < size_t(dim) ? std::vector<int>{int(k)} : std::vector<int>{}));
+    }
     for (int d = 0; d < dim; ++d)
     {
         auto& field = particles.extra[history_[d]];

@@ -59,12 +59,16 @@ def temporary_case(tutorial, name=None):
     dest = os.path.join(base, name or os.path.basename(tutorial))
     source = os.path.join(TUTORIALS, tutorial)
     results = shutil.ignore_patterns("[0-9]*", "VTK", "postProcessing", "log.*", "spacing0.00*", "runs")
-    # Results are skipped only in the case folder itself (a reference folder
-    # inside it keeps its numbered sample directories) and in constant/
-    # (particleGen's particleProperties).
-    constant = os.path.join(source, "constant")
-    shutil.copytree(source, dest, ignore=lambda d, names: results(d, names) if d == source else
-                    ({"particleProperties"} & set(names) if d == constant else set()))
+    # Results are skipped in the case folder and in any case folder inside it
+    # (a folder with a system/; a reference folder keeps its numbered sample
+    # directories) and in their constant/ (particleGen's particleProperties).
+    def ignored(d, names):
+        if d == source or os.path.isdir(os.path.join(d, "system")):
+            return results(d, names)
+        if os.path.basename(d) == "constant":
+            return {"particleProperties"} & set(names)
+        return set()
+    shutil.copytree(source, dest, ignore=ignored)
     return dest
 
 

@@ -443,6 +443,13 @@ def defects():
                                       "        motion  translating;\n        velocity (0.1 0);\n"
                                       "        wall    coulomb;\n        muW     0.3;") + 2,
                BOUND, "wall", ["at rest"]))
+    add(Defect("boundaryProperties: particles on both sides of a symmetry plane", S,
+               lambda c: append(c, BOUND, "\nsymmetryPlane\n{\n    x 0.2;\n}\n") + 2,
+               BOUND, "x", ["both sides", "symmetry plane"]))
+    add(Defect("boundaryProperties: a symmetry plane in a periodic direction", S,
+               lambda c: append(c, BOUND, "\nperiodic\n{\n    x (-0.1 0.5);\n}\nsymmetryPlane\n{\n    x -0.1;\n}\n")
+               + 6,
+               BOUND, "x", ["periodic"]))
     add(Defect("particleGenDict: lattice unknown", G,
                lambda c: set_value(c, GEN, "lattice", "hexagonal"),
                GEN, "lattice", ["hexagonal", "square", "staggered"]))

@@ -7,7 +7,7 @@
 #include "neighbours/CellList.H"
 #include "neighbours/NeighbourList.H"
 #include "neighbours/NeighbourLoop.H"
-#include "neighbours/PeriodicHalo.H"
+#include "neighbours/Halo.H"
 #include "particles/ParticleSet.H"
 
 #include "core/FatalError.H"
@@ -33,7 +33,7 @@ namespace
 using gsph::CellList;
 using gsph::dim;
 using gsph::ParticleSet;
-using gsph::PeriodicHalo;
+using gsph::Halo;
 using gsph::scalar;
 using gsph::Vector;
 
@@ -324,7 +324,7 @@ TEST(CellList, DegenerateSets)
 }
 
 //- Random particles in [0, L)^dim with the given periodic directions through
-//  PeriodicHalo; the halo pairs against the minimum-image brute force.
+//  Halo; the halo pairs against the minimum-image brute force.
 void checkPeriodic(const std::vector<bool>& periodicDirections, unsigned seed)
 {
     const scalar L = 3.0;
@@ -335,7 +335,7 @@ void checkPeriodic(const std::vector<bool>& periodicDirections, unsigned seed)
     p.position = x;
     for (size_t i = 0; i < x.size(); ++i) p.id[i] = int(i);
 
-    PeriodicHalo halo;
+    Halo halo;
     std::vector<scalar> length(dim, 0.0);
     for (int d = 0; d < dim; ++d)
     {
@@ -404,7 +404,7 @@ TEST(CellList, PeriodicLatticeIsUniform)
     const auto x = latticePoints(m, dx, 0.5*dx);
     p.resize(x.size());
     p.position = x;
-    PeriodicHalo halo;
+    Halo halo;
     for (int d = 0; d < dim; ++d) halo.setPeriodic(d, 0, m*dx);
     const scalar radius = 2.6*dx;
     halo.build(p, 1.1*radius);
@@ -442,10 +442,10 @@ TEST(CellList, NarrowPeriodicStripIsRefused)
         x[0] = (i + 0.5)*dx;
         p.position[i] = x;
     }
-    PeriodicHalo halo;
+    Halo halo;
     halo.setPeriodic(0, 0, nx*dx);
     EXPECT_THROW(halo.build(p, 1.1*radius), gsph::FatalError);
-    PeriodicHalo wide;
+    Halo wide;
     wide.setPeriodic(0, 0, 3*radius);
     EXPECT_NO_THROW(wide.build(p, 1.1*radius));
 }
@@ -458,7 +458,7 @@ TEST(CellList, PeriodicWrap)
     p.position[1] = Vector::Constant(2.0);     // exactly hi: maps to lo
     p.position[2] = Vector::Constant(7.5);     // several periods out
     p.position[3] = Vector::Constant(1.0);
-    PeriodicHalo halo;
+    Halo halo;
     halo.setPeriodic(0, 0.0, 2.0);
     halo.wrap(p);
     EXPECT_DOUBLE_EQ(p.position[0][0], 1.75);

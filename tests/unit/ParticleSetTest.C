@@ -119,7 +119,7 @@ TEST(ParticleSet, PermuteMovesEveryField)
     std::iota(order.begin(), order.end(), 0);
     std::mt19937 random(2);
     std::shuffle(order.begin(), order.end(), random);
-    p.appendHalo(3, Vector::Constant(1.0));   // permute drops the halo
+    p.appendHalo(3, Vector::Ones(), Vector::Constant(1.0));   // permute drops the halo
     p.permute(order);
     EXPECT_EQ(p.nReal(), n);
     EXPECT_EQ(p.size(), n);
@@ -132,8 +132,8 @@ TEST(ParticleSet, FilterKeepsFlaggedParticlesInOrder)
 {
     const size_t n = 40;
     ParticleSet p = labelled(n);
-    p.appendHalo(0, Vector::Constant(2.0));
-    p.appendHalo(5, Vector::Constant(-2.0));
+    p.appendHalo(0, Vector::Ones(), Vector::Constant(2.0));
+    p.appendHalo(5, Vector::Ones(), Vector::Constant(-2.0));
     std::vector<char> keep(n, 0);
     std::vector<size_t> kept;
     for (size_t k = 0; k < n; ++k)
@@ -160,9 +160,9 @@ TEST(ParticleSet, HaloBookkeeping)
     const size_t n = 10;
     ParticleSet p = labelled(n);
     const Vector shift = Vector::Constant(5.0);
-    p.appendHalo(2, shift);
-    p.appendHalo(7, -shift);
-    p.appendHalo(2, 2*shift);
+    p.appendHalo(2, Vector::Ones(), shift);
+    p.appendHalo(7, Vector::Ones(), -shift);
+    p.appendHalo(2, Vector::Ones(), 2*shift);
     EXPECT_EQ(p.nReal(), n);
     EXPECT_EQ(p.size(), n + 3);
     expectConsistentSizes(p);
@@ -213,7 +213,7 @@ TEST(ParticleSet, HaloBookkeeping)
     expectConsistentSizes(p);
     // Clearing twice is harmless; new halo copies start afresh.
     p.clearHalo();
-    p.appendHalo(1, shift);
+    p.appendHalo(1, Vector::Ones(), shift);
     EXPECT_EQ(p.haloSource(), (std::vector<int>{1}));
     EXPECT_EQ(p.position[n], p.position[1] + shift);
 }
@@ -225,7 +225,7 @@ TEST(ParticleSet, StateFieldsRoundTrip)
     const size_t n = 25;
     ParticleSet p = labelled(n);
     // Make densities and masses positive (they are) and types valid (0/1: they are).
-    p.appendHalo(4, Vector::Constant(3.0));
+    p.appendHalo(4, Vector::Ones(), Vector::Constant(3.0));
     const FieldData fields = p.stateFields();
     EXPECT_EQ(fields.size(), n) << "halo copies are not state";
     EXPECT_EQ(fields.vectors.at("position").size(), n);
