@@ -9,7 +9,7 @@ set multiplot layout 1,2
 set logscale xy
 set xlabel 'a = h_0/l_0'
 set grid
-set key top left
+set key bottom right font ',9' spacing 0.9
 lube_r(a) = a <= 1.8 ? 1.2*a : (a >= 2.8 ? 1.9*a**(2./3) : 2.16 + (1.9*2.8**(2./3) - 2.16)*(a - 1.8))
 lube_h(a) = a <= 1.15 ? a : a**0.4
 laj_r(a) = a < 3 ? 1.8*a : 2.3*a**(2./3)
