@@ -14,6 +14,16 @@ std::unique_ptr<SidewallFriction> SidewallFriction::create(const Dictionary& dic
     dict.checkKeys(keys);
     const std::string name = dict.getChoice("sidewallFriction", valid);
     if (name == "none") return nullptr;
+    if (dim != 2)
+    {
+        throw FatalError
+        (
+            "sidewallFriction '" + name + "' averages a flow over the width between two side walls, a plane"
+            " (two-dimensional) model; in " + std::to_string(dim) + "D model the walls as boundary particles"
+            " and set sidewallFriction none",
+            dict.where("sidewallFriction")
+        );
+    }
     const std::string coeffs = name + "Coeffs";
     if (!dict.isDict(coeffs))
     {

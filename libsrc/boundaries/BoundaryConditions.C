@@ -73,22 +73,24 @@ void BoundaryConditions::readSymmetryPlanes(const Dictionary& planes, const Part
     for (int d = 0; d < dim; ++d)
     {
         if (!planes.found(axes[d])) continue;
+        if (halo_.periodic(d))
+        {
+            throw FatalError("direction " + axes[d] + " is periodic; it cannot have a symmetry plane too",
+                             planes.where(axes[d]));
+        }
         const scalar plane = planes.get<double>(axes[d]);
+        // A particle on the plane (its mirror image coincides with it) belongs to either side.
         size_t above = 0;
         size_t below = 0;
         for (size_t i = 0; i < initial.nReal(); ++i)
         {
             if (initial.position[i][d] > plane) ++above;
             else if (initial.position[i][d] < plane) ++below;
-            else
-            {
-                throw FatalError
-                (
-                    "particle " + std::to_string(initial.id[i]) + " lies on the symmetry plane "
-                  + axes[d] + " = " + std::to_string(plane) + "; particles sit half a spacing off it",
-                    planes.where(axes[d])
-                );
-            }
+        }
+        if (above == 0 && below == 0)
+        {
+            throw FatalError("every particle lies on the symmetry plane " + axes[d] + " = " + std::to_string(plane),
+                             planes.where(axes[d]));
         }
         if (above > 0 && below > 0)
         {
@@ -99,11 +101,6 @@ void BoundaryConditions::readSymmetryPlanes(const Dictionary& planes, const Part
               + " above); the plane bounds the domain, with the particles on one side",
                 planes.where(axes[d])
             );
-        }
-        if (halo_.periodic(d))
-        {
-            throw FatalError("direction " + axes[d] + " is periodic; it cannot have a symmetry plane too",
-                             planes.where(axes[d]));
         }
         halo_.setSymmetryPlane(d, plane, above > 0 ? 1 : -1);
     }
@@ -229,7 +226,9 @@ size_t BoundaryConditions::leaked(const ParticleSet& particles) const
             // leaked; nor has material on the open side of a symmetry plane.
             const bool above = d == dim - 1;
             const int side = halo_.symmetrySide(d);
-            if ((side != 1 && x[d] < wallMin_[d]) || (!above && side != -1 && x[d] > wallMax_[d])) outside = true;
+            const bool belowWalls = side != 1 && x[d] < wallMin_[d];
+            const bool beyondWalls = !above && side != -1 && x[d] > wallMax_[d];
+            if (belowWalls || beyondWalls) outside = true;
         }
         if (outside) ++count;
     }

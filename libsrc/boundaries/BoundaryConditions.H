@@ -60,7 +60,7 @@ private:
     void defaultDomain(const ParticleSet& initial);
 
     //- Read the symmetry planes (symmetryPlane { x 0; }): every initial particle
-    //- must lie on one side of each.
+    //- must lie on one side of each (or on it).
     void readSymmetryPlanes(const Dictionary& planes, const ParticleSet& initial);
 
     //- Motion of each listed group.

@@ -4,7 +4,6 @@
 // direction copies the particles near one side, shifted by the box length,
 // beyond the other; a symmetry plane (OpenFOAM's symmetryPlane) copies the
 // particles near it as their mirror images, velocities and tensors reflected.
-// A future processor boundary adds its copies the same way.
 
 #include "core/Dimension.H"
 #include "particles/ParticleSet.H"

@@ -76,7 +76,7 @@ int ParticleSet::addExtra(const std::string& name, const std::vector<int>& axes)
     if (found != extraNames.end())
     {
         const auto k = static_cast<size_t>(found - extraNames.begin());
-        extraAxes[k] = axes;
+        if (!axes.empty()) extraAxes[k] = axes;
         return static_cast<int>(k);
     }
     extraNames.push_back(name);
@@ -88,10 +88,7 @@ int ParticleSet::addExtra(const std::string& name, const std::vector<int>& axes)
 scalar ParticleSet::extraSign(size_t e, const Vector& signs) const
 {
     scalar sign = 1;
-    if (e < extraAxes.size())
-    {
-        for (const int d : extraAxes[e]) sign *= signs[d];
-    }
+    for (const int d : extraAxes.at(e)) sign *= signs[d];
     return sign;
 }
 

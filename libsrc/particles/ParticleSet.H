@@ -51,7 +51,7 @@ public:
     void resize(size_t n);
 
     //- Add an extra state field (zero-initialised) as a component along axes,
-    //- or give an existing one those axes, and return its index.
+    //- or give an existing one those axes (if any are given), and return its index.
     int addExtra(const std::string& name, const std::vector<int>& axes = {});
 
     //- Reorder the real particles: new particle k is old particle order[k]. Drops the halo.

@@ -203,7 +203,8 @@ std::optional<scalar> FailureLine::at(scalar x) const
 
 std::optional<scalar> FailureLine::angle(scalar lower, scalar upper) const
 {
-    if (segments_.empty() || segments_.front().x.front() > 0 || segments_.front().h.front() <= 0)
+    // Only a segment that starts at the back wall starts above the bed.
+    if (segments_.empty() || segments_.front().h.front() <= 0)
     {
         return std::nullopt;
     }

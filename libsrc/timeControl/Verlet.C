@@ -56,15 +56,15 @@ void Verlet::initialise(ParticleSet& particles)
     {
         if (isHistory(present[k])) continue;
         carried_.push_back(static_cast<int>(k));
-        const std::vector<int> axes = k < particles.extraAxes.size() ? particles.extraAxes[k] : std::vector<int>{};
-        carriedHistory_.push_back(particles.addExtra(historyName(present[k]), axes));
+        carriedHistory_.push_back(particles.addExtra(historyName(present[k]), particles.extraAxes.at(k)));
         particles.extra[carriedHistory_.back()] = particles.extra[k];
     }
     // The velocity's level n-1 by component (axis d), then the density's.
     const auto names = historyNames();
-    for (size_t k = 0; k < names.size(); ++k)
+    for (int k = 0; k < static_cast<int>(names.size()); ++k)
     {
-        history_.push_back(particles.addExtra(names[k], k < size_t(dim) ? std::vector<int>{int(k)} : std::vector<int>{}));
+        const std::vector<int> axes = k < dim ? std::vector<int>{k} : std::vector<int>{};
+        history_.push_back(particles.addExtra(names[k], axes));
     }
     for (int d = 0; d < dim; ++d)
     {

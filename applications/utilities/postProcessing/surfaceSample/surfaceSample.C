@@ -358,6 +358,12 @@ void deposit
     const scalar a = c.aspectRatio();
     const scalar runout = profile.frontAt(s.frontThickness) - s.origin[0];
     const scalar height = profile.backHeight();
+    // A deposit nowhere frontThickness thick has no front of that thickness: say so.
+    const scalar thickest = *std::max_element(profile.heights().begin(), profile.heights().end());
+    const std::string thin = thickest < s.frontThickness
+        ? " (the deposit is nowhere that thick: its thickest point is " + std::to_string(thickest)
+          + " m, so this front is the back wall; lower frontThickness)"
+        : "";
     const scalar ourRunout = (runout - c.l0())/c.l0();
     const scalar ourHeight = height/c.l0();
     const scalar lawRunout = DepositLaws::runout(a);
@@ -373,7 +379,7 @@ void deposit
         << "# a = h0/l0 = " << a << " (h0 = " << c.h0() << " m, l0 = " << c.l0() << " m)\n"
         << "# runout L_inf = " << runout << " m (front of the deposit from the back wall x = "
         << s.origin[0] << " m, where it is " << s.frontThickness << " m thick; the farthest particle "
-        << profile.front() - s.origin[0] << " m)\n"
+        << profile.front() - s.origin[0] << " m)" << thin << "\n"
         << "# final height H_inf = " << height << " m (at the back wall)\n"
         << "# runout law: (L_inf - l0)/l0 = " << DepositLaws::runoutLaw(a) << "\n"
         << "# height law: H_inf/l0 = " << DepositLaws::heightLaw(a) << "\n"
@@ -389,7 +395,7 @@ void deposit
               << "    a = h0/l0          : " << a << " (h0 = " << c.h0() << " m, l0 = " << c.l0() << " m)\n"
               << "    runout L_inf       : " << runout << " m (front of the deposit from the back wall, where it is "
               << s.frontThickness << " m thick; the farthest particle at " << profile.front() - s.origin[0]
-              << " m)\n"
+              << " m)" << thin << "\n"
               << "    final height H_inf : " << height << " m (at the back wall)\n"
               << "  against " << DepositLaws::citation() << ":\n"
               << "    (L_inf - l0)/l0    : " << ourRunout << ", law " << lawRunout << " = "
