@@ -43,12 +43,19 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials DESTINATION ${GSPH_SHARE} USE_
     PATTERN "treatmentStudy.run" EXCLUDE
     PATTERN "particleProperties" EXCLUDE
     PATTERN "__pycache__" EXCLUDE
-    PATTERN ".*.tmp.*" EXCLUDE)
+    PATTERN ".*.tmp.*" EXCLUDE
+    PATTERN ".*.old.*" EXCLUDE)
 # The a = 3.2 reference surfaces are results that ship: numbered folders inside reference/.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials/granularDamBreak/a3.2/reference/
     DESTINATION ${GSPH_SHARE}/tutorials/granularDamBreak/a3.2/reference)
 
 # The .deb package (cpack -G DEB in the build folder), from the same rules.
+# Built with -march=native (GSPH_NATIVE, the default) it runs on CPUs like the
+# build machine's only.
+if(GSPH_NATIVE)
+    message(STATUS "granularSPH: the installation and the .deb are tuned for this CPU (-march=native); "
+        "configure with -DGSPH_NATIVE=OFF for a package that other x86-64 machines can run")
+endif()
 set(CPACK_PACKAGE_NAME granularsph)
 set(CPACK_PACKAGE_VENDOR "granularSPH")
 set(CPACK_PACKAGE_CONTACT "granularSPH developers <granularsph@localhost>")
