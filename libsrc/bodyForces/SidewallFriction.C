@@ -24,16 +24,10 @@ std::unique_ptr<SidewallFriction> SidewallFriction::create(const Dictionary& dic
             dict.where("sidewallFriction")
         );
     }
-    const std::string coeffs = name + "Coeffs";
-    if (!dict.isDict(coeffs))
-    {
-        throw FatalError
-        (
-            "sidewallFriction '" + name + "' needs a sub-dictionary '" + coeffs + "'",
-            dict.where("sidewallFriction")
-        );
-    }
-    return Selector::create("sidewallFriction", name, dict.where("sidewallFriction"), dict.subDict(coeffs));
+    return Selector::create
+    (
+        "sidewallFriction", name, dict.where("sidewallFriction"), dict.modelCoeffs("sidewallFriction", name)
+    );
 }
 
 } // namespace gsph

@@ -787,6 +787,16 @@ bool Dictionary::isDict(const std::string& key) const
 }
 
 
+const Dictionary& Dictionary::modelCoeffs(const std::string& key, const std::string& model) const
+{
+    const std::string coeffs = model + "Coeffs";
+    if (!isDict(coeffs))
+    {
+        throw FatalError(key + " '" + model + "' needs a sub-dictionary '" + coeffs + "'", where(key));
+    }
+    return subDict(coeffs);
+}
+
 const Dictionary& Dictionary::subDict(const std::string& key) const
 {
     const Entry* entry = findEntry(key);

@@ -51,6 +51,10 @@ public:
     //- The sub-dictionary of that name; error if missing or not a dictionary.
     const Dictionary& subDict(const std::string& key) const;
 
+    //- The coefficients <model>Coeffs of the model named by entry key; an
+    //- error naming key and the sub-dictionary if it is missing.
+    const Dictionary& modelCoeffs(const std::string& key, const std::string& model) const;
+
     //- The entry names in file order (the FoamFile header excluded).
     std::vector<std::string> keys() const;
 

@@ -33,25 +33,16 @@ std::unique_ptr<StressTreatment> StressTreatment::create
         );
     }
     const std::string name = dict.getChoice("stressTreatment", Selector::names());
-    const std::string coeffs = name + "Coeffs";
-    if (!dict.isDict(coeffs))
-    {
-        throw FatalError
-        (
-            "stressTreatment '" + name + "' needs a sub-dictionary '" + coeffs + "'",
-            dict.where("stressTreatment")
-        );
-    }
     auto treatment = Selector::create
     (
-        "stressTreatment", name, dict.where("stressTreatment"), dict.subDict(coeffs), rho0, c0
+        "stressTreatment", name, dict.where("stressTreatment"), dict.modelCoeffs("stressTreatment", name), rho0, c0
     );
     if (!treatment->boundsViscosity() && !std::isfinite(rheology.viscosity(0, 1, 1)))
     {
         throw FatalError
         (
             "rheology '" + rheology.name() + "' has an unbounded viscosity at rest; "
-            "set etaMax in " + coeffs + " or choose stressTreatment stressRelaxation",
+            "set etaMax in " + name + "Coeffs or choose stressTreatment stressRelaxation",
             dict.where("stressTreatment")
         );
     }

@@ -135,6 +135,14 @@ def execute(app, case, timeout):
     return proc.returncode, proc.stdout.decode(errors="replace")
 
 
+def fitted_slope(points):
+    """The least-squares slope of the points (t, u)."""
+    n = len(points)
+    tm = sum(t for t, _ in points) / n
+    um = sum(u for _, u in points) / n
+    return sum((t - tm) * (u - um) for t, u in points) / sum((t - tm) ** 2 for t, _ in points)
+
+
 def snapshot(case):
     """Every entry below case (hidden ones too) with its kind, size and mtime."""
     entries = {}

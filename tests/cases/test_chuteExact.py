@@ -26,7 +26,7 @@ import math
 import os
 import sys
 
-from gsphcase import TUTORIALS, check, fail, material, read_time, run, set_entry, times
+from gsphcase import TUTORIALS, check, fail, fitted_slope, material, read_time, run, set_entry, times
 
 CHUTE = os.path.join(TUTORIALS, "verification", "bagnoldChute")
 sys.path.insert(0, CHUTE)
@@ -155,10 +155,7 @@ def sliding_on_a_coulomb_wall(top):
             names = times(case)
             speeds = [(float(n), mean_speed(case, n)) for n in names]
             sliding = [(t, u) for t, u in speeds if 0.1 * stop_time <= t <= 0.9 * stop_time]
-            n = len(sliding)
-            tm = sum(t for t, _ in sliding) / n
-            um = sum(u for _, u in sliding) / n
-            slope = sum((t - tm) * (u - um) for t, u in sliding) / sum((t - tm) ** 2 for t, _ in sliding)
+            slope = fitted_slope(sliding)
             stopped = next(t for t, u in speeds if u <= 1e-3 * u0)
             moved = mean_x_displacement(case)[-1][1]
             print("%s: deceleration %.4f m/s^2 (mu_w g %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"

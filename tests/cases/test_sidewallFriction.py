@@ -21,7 +21,7 @@ import sys
 import tempfile
 import shutil
 
-from gsphcase import TUTORIALS, check, fail, material, read_time, run, set_entry, times
+from gsphcase import TUTORIALS, check, fail, fitted_slope, material, read_time, run, set_entry, times
 
 CHUTE = os.path.join(TUTORIALS, "verification", "bagnoldChute")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -61,10 +61,7 @@ def main():
         distance = U0 * U0 / (2 * deceleration)
         speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
         sliding = [(t, u) for t, u in speeds if t <= 0.25 * stop]
-        n = len(sliding)
-        tm = sum(t for t, _ in sliding) / n
-        um = sum(u for _, u in sliding) / n
-        slope = sum((t - tm) * (u - um) for t, u in sliding) / sum((t - tm) ** 2 for t, _ in sliding)
+        slope = fitted_slope(sliding)
         stopped = next(t for t, u in speeds if u <= 1e-3 * U0)
         moved = mean_x_displacement(case)[-1][1]
         print("%s: deceleration %.4f m/s^2 (mu_w g H/W %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
