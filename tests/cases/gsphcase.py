@@ -135,6 +135,18 @@ def execute(app, case, timeout):
     return proc.returncode, proc.stdout.decode(errors="replace")
 
 
+def column_tops(fields, spacing, mirror=False):
+    """The highest material particle of each spacing-wide column on the side x > 0
+    (of the mirror image x -> -x if mirror), by column index."""
+    tops = {}
+    for (x, y), k in zip(fields["position"], fields["type"]):
+        x = -x if mirror else x
+        if k == 0 and x > 0:
+            column = int(x // spacing)
+            tops[column] = max(tops.get(column, y), y)
+    return tops
+
+
 def fitted_slope(points):
     """The least-squares slope of the points (t, u)."""
     n = len(points)

@@ -90,18 +90,9 @@ after = [t for t in times(case) if float(t) > rest - 1e-4]
 at_rest = read_time(case, after[0])
 
 
-def surface_heights(fields):
-    """The highest material particle of each spacing-wide column."""
-    top = {}
-    for (x, y), k in zip(fields["position"], fields["type"]):
-        if k == 0:
-            top[int(x // spacing)] = max(top.get(int(x // spacing), -1.0), y)
-    return top
-
-
 def tail_start(fields):
     """The first x from the back wall where the deposit is less than two spacings thick."""
-    top = surface_heights(fields)
+    top = column_tops(fields, spacing)
     b = 0
     while top.get(b, -1.0) + 0.5 * spacing >= 2 * spacing:
         b += 1
@@ -110,7 +101,7 @@ def tail_start(fields):
 
 x_tail = tail_start(at_rest)
 support = 2 * 1.3 * spacing  # the kernel's reach, 2h (wendlandC2, hFactor 1.3 of the tutorial)
-top = surface_heights(at_rest)
+top = column_tops(at_rest, spacing)
 body_ids = {i for i, (x, y), k in zip(at_rest["id"], at_rest["position"], at_rest["type"])
             if k == 0 and x < x_tail and top[int(x // spacing)] - y > support}
 

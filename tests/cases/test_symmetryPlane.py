@@ -92,18 +92,9 @@ check(max(rr, lr) < 0.01 * spacing, "at rest every particle is within 0.01 spaci
       "(%.2e, %.2e m)" % (rr, lr))
 
 
-def tops(fields, mirror):
-    """The top of the material in bins of one spacing on one side of the axis."""
-    found = {}
-    for (x, y), k in zip(fields["position"], fields["type"]):
-        x = -x if mirror else x
-        if k == 0 and x > 0:
-            found[int(x // spacing)] = max(found.get(int(x // spacing), 0.0), y)
-    return found
-
-
 h, f = read_time(case, last), read_time(full, last_full)
-half_tops, right_tops, left_tops = tops(h, False), tops(f, False), tops(f, True)
+half_tops, right_tops, left_tops = (column_tops(h, spacing), column_tops(f, spacing),
+                                    column_tops(f, spacing, mirror=True))
 check(set(half_tops) == set(right_tops) == set(left_tops), "the deposits cover the same bins (%d)" % len(half_tops))
 worst = max(max(abs(half_tops[b] - right_tops[b]), abs(half_tops[b] - left_tops[b])) for b in half_tops)
 check(worst < 0.01 * spacing, "the deposit surfaces agree within 0.01 spacing (%.2e m)" % worst)
