@@ -25,7 +25,9 @@ if(GSPH_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
+find_package(Boost 1.70 REQUIRED COMPONENTS program_options mpi)
+# Open MPI (Debian) for decomposed runs (granularSPHFoam -parallel under mpirun).
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(OpenMP REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark QUIET)

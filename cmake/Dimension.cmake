@@ -35,7 +35,7 @@ function(gsph_add_dimension D)
     target_compile_definitions(${lib} PUBLIC GSPH_DIM=${D} GSPH_VERSION="${PROJECT_VERSION}"
         PRIVATE GSPH_OTHER_DIMENSION_DIR="${otherDir}")
     target_link_libraries(${lib} PUBLIC Eigen3::Eigen Boost::boost Boost::program_options
-        OpenMP::OpenMP_CXX)
+        OpenMP::OpenMP_CXX PRIVATE Boost::mpi MPI::MPI_CXX)
 
     # The applications, each in its own folder with its main in <name>.C.
     set(apps)
@@ -43,7 +43,9 @@ function(gsph_add_dimension D)
             solvers/granularSPHFoam
             utilities/preProcessing/particleGen
             utilities/postProcessing/surfaceSample
-            utilities/postProcessing/rsmCompare)
+            utilities/postProcessing/rsmCompare
+            utilities/parallelProcessing/decomposePar
+            utilities/parallelProcessing/reconstructPar)
         get_filename_component(appName ${app} NAME)
         add_executable(${appName}${suffix} applications/${app}/${appName}.C)
         target_link_libraries(${appName}${suffix} PRIVATE ${lib})

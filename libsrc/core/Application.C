@@ -3,6 +3,8 @@
 #include "core/Dimension.H"
 #include "core/DimensionDispatch.H"
 #include "core/FatalError.H"
+#include "parallel/CollectiveError.H"
+#include "parallel/Communicator.H"
 
 #include <ctime>
 #include <iomanip>
@@ -76,30 +78,56 @@ int Application::main
     const std::function<int(Application&)>& body
 )
 {
+    // Only the master rank of a parallel run writes the log.
+    std::ostringstream discarded;
+    std::streambuf* log = std::cout.rdbuf();
+    const auto finish = [&](int code)
+    {
+        std::cout << std::flush;
+        std::cout.rdbuf(log);
+        Communicator::stop();
+        return code;
+    };
+    const auto report = [&](const std::string& reason, const std::string& where)
+    {
+        std::cout << std::flush;
+        std::cerr << "\n--> FATAL ERROR in " << name << "\n    " << reason << "\n";
+        if (!where.empty()) std::cerr << "    at " << where << "\n";
+        std::cerr << "\nFOAM exiting\n" << std::flush;
+    };
+    const Communicator& comm = Communicator::world();
     try
     {
         Application app(argc, argv, name, description, extra);
         DimensionDispatch::runMatchingBuild(app.caseDir(), argv);
+        if (app.parallel())
+        {
+            Communicator::start();
+            if (!comm.master()) std::cout.rdbuf(discarded.rdbuf());
+        }
         app.banner();
-        return body(app);
+        return finish(body(app));
     }
     catch (const HelpShown&)
     {
-        return 0;
+        return finish(0);
+    }
+    catch (const CollectiveError& e)
+    {
+        if (comm.master()) report(e.reason(), e.where());
+        return finish(1);
     }
     catch (const FatalError& e)
     {
-        std::cout << std::flush;
-        std::cerr << "\n--> FATAL ERROR in " << name << "\n    " << e.reason() << "\n";
-        if (!e.where().empty()) std::cerr << "    at " << e.where() << "\n";
-        std::cerr << "\nFOAM exiting\n";
-        return 1;
+        if (!comm.parallel()) return finish((report(e.reason(), e.where()), 1));
+        report("processor " + std::to_string(comm.rank()) + ": " + e.reason(), e.where());
+        Communicator::abort(1);
     }
     catch (const std::exception& e)
     {
-        std::cout << std::flush;
-        std::cerr << "\n--> FATAL ERROR in " << name << "\n    " << e.what() << "\n\nFOAM exiting\n";
-        return 1;
+        if (!comm.parallel()) return finish((report(e.what(), ""), 1));
+        report("processor " + std::to_string(comm.rank()) + ": " + e.what(), "");
+        Communicator::abort(1);
     }
 }
 
@@ -117,7 +145,10 @@ void Application::banner() const
         << "Exec   : " << command_ << "\n"
         << "Date   : " << std::put_time(std::localtime(&now), "%b %d %Y %H:%M:%S") << "\n"
         << "Case   : " << caseDir_.string() << "\n"
-        << "nThreads : " << threads << "\n"
+        << "nThreads : " << threads << "\n";
+    const Communicator& comm = Communicator::world();
+    if (comm.parallel()) std::cout << "nProcs : " << comm.size() << "\n";
+    std::cout
         << "Dimension : " << dim << "\n\n";
 }
 

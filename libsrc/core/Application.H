@@ -1,7 +1,10 @@
 #pragma once
 // What every application shares: `-case DIR` and `-help` (Boost.Program_options),
 // the OpenFOAM-style banner, execution and clock times, and turning a
-// FatalError into "FATAL ERROR" on stderr with exit code 1.
+// FatalError into "FATAL ERROR" on stderr with exit code 1. An application
+// that offers `-parallel` starts MPI for it: only the master rank logs, an
+// error every rank meets together is reported once, and one that a single
+// rank meets alone aborts all of them with its message.
 
 #include <boost/program_options.hpp>
 
@@ -46,6 +49,9 @@ public:
 
     //- Application name.
     const std::string& name() const { return name_; }
+
+    //- True for a -parallel run (an application that offers the option).
+    bool parallel() const { return options_.count("parallel") > 0; }
 
     //- Print the banner: version, command, case, date and threads.
     void banner() const;

@@ -76,6 +76,12 @@ std::filesystem::path TimeDirectory::write
         file << dict.str();
         if (!file) throw FatalError("cannot write " + (out.path()/"uniform"/"time").string());
     }
+    for (const auto& [name, text] : uniform)
+    {
+        std::ofstream file(out.path()/"uniform"/name);
+        file << text;
+        if (!file) throw FatalError("cannot write " + (out.path()/"uniform"/name).string());
+    }
     out.commit();
     return dir;
 }
@@ -106,6 +112,18 @@ TimeDirectory TimeDirectory::read(const std::filesystem::path& dir)
                 "vectorField or labelField)",
                 "file '" + entry.path().string() + "'"
             );
+        }
+    }
+    if (std::filesystem::is_directory(dir/"uniform"))
+    {
+        for (const auto& entry : std::filesystem::directory_iterator(dir/"uniform"))
+        {
+            const std::string name = entry.path().filename().string();
+            if (!entry.is_regular_file() || name == "time" || name.empty() || name[0] == '.') continue;
+            std::ifstream file(entry.path());
+            std::ostringstream text;
+            text << file.rdbuf();
+            result.uniform[name] = text.str();
         }
     }
     const std::filesystem::path uniform = dir/"uniform"/"time";

@@ -25,6 +25,8 @@ struct TimeDirectory
     std::map<std::string, scalar> state;
     //- The particle fields.
     FieldData fields;
+    //- Other files of uniform/ by name, as text (a decomposed run's cuts: 'decomposition').
+    std::map<std::string, std::string> uniform;
 
     //- Write into <caseDir>/<timeName(time, precision)> atomically; returns the directory.
     std::filesystem::path write

@@ -372,6 +372,26 @@ void VtkWriter::writePvd() const
     AtomicDirectory::writeFileAtomic(pvdPath(), xml.str());
 }
 
+void VtkWriter::writeDecomposedPvd(const std::filesystem::path& file, int ranks) const
+{
+    std::ostringstream xml;
+    xml.imbue(std::locale::classic());
+    xml << "<?xml version=\"1.0\"?>\n"
+        << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"" << byteOrder() << "\">\n"
+        << "  <Collection>\n";
+    for (const auto& [time, name] : entries_)
+    {
+        for (int r = 0; r < ranks; ++r)
+        {
+            xml << "    <DataSet timestep=\"" << exactText(time) << "\" group=\"\" part=\"" << r << "\" file=\""
+                << xmlEscaped("../processor" + std::to_string(r) + "/VTK/" + name) << "\"/>\n";
+        }
+    }
+    xml << "  </Collection>\n"
+        << "</VTKFile>\n";
+    std::filesystem::create_directories(file.parent_path());
+    AtomicDirectory::writeFileAtomic(file, xml.str());
+}
 
 long VtkWriter::fileIndex(const std::string& fileName) const
 {

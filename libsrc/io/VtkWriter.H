@@ -1,6 +1,8 @@
 #pragma once
 // ParaView output: one VTK XML PolyData file (.vtp) per written time, with
-// every particle a vertex cell, and a .pvd collection listing them by time.
+// every particle a vertex cell, and a .pvd collection listing them by time;
+// a decomposed run's master also lists every rank's files as the parts of
+// each time in one collection of the whole domain.
 
 #include "core/Dimension.H"
 #include "io/FieldData.H"
@@ -28,6 +30,11 @@ public:
 
     //- Path of the collection file.
     std::filesystem::path pvdPath() const;
+
+    //- Write the collection of a decomposed run as file: every entry of this
+    //- writer once per rank r, as part r, its file under
+    //- ../processor<r>/VTK/ (relative to file), so ParaView opens the whole domain.
+    void writeDecomposedPvd(const std::filesystem::path& file, int ranks) const;
 
 private:
     //- Read the entries of an existing collection file.

@@ -84,7 +84,7 @@ void Halo::wrap(ParticleSet& particles) const
     }
 }
 
-void Halo::build(ParticleSet& particles, scalar width) const
+void Halo::build(ParticleSet& particles, scalar width, const Decomposition* decomposition) const
 {
     for (int d = 0; d < dim; ++d)
     {
@@ -108,6 +108,10 @@ void Halo::build(ParticleSet& particles, scalar width) const
         Vector offset;
     };
     std::vector<Map> maps;
+    const Communicator& comm = Communicator::world();
+    const int me = comm.rank();
+    std::vector<std::vector<ProcessorHalo::Copy>> outgoing(static_cast<size_t>(decomposition ? comm.size() : 0));
+    std::vector<int> near;
     for (size_t i = 0; i < n; ++i)
     {
         maps.assign(1, Map{Vector::Ones(), Vector::Zero()});
@@ -138,11 +142,31 @@ void Halo::build(ParticleSet& particles, scalar width) const
                 maps.push_back(m);
             }
         }
-        for (size_t k = 1; k < maps.size(); ++k)
+        if (!decomposition)
         {
-            particles.appendHalo(static_cast<int>(i), maps[k].signs, maps[k].offset);
+            for (size_t k = 1; k < maps.size(); ++k)
+            {
+                particles.appendHalo(static_cast<int>(i), maps[k].signs, maps[k].offset);
+            }
+            continue;
+        }
+        // Each image goes to the ranks it comes near: this one (but for the
+        // particle itself) as a local copy, the others as processor copies.
+        for (size_t k = 0; k < maps.size(); ++k)
+        {
+            const Vector image = maps[k].signs.cwiseProduct(particles.position[i]) + maps[k].offset;
+            decomposition->ranksNear(image, width, near);
+            for (const int r : near)
+            {
+                if (r == me)
+                {
+                    if (k > 0) particles.appendHalo(static_cast<int>(i), maps[k].signs, maps[k].offset);
+                }
+                else outgoing[r].push_back({static_cast<int>(i), maps[k].signs, maps[k].offset});
+            }
         }
     }
+    if (decomposition) particles.setProcessorHalo(ProcessorHalo(std::move(outgoing), comm));
 }
 
 } // namespace gsph

@@ -3,9 +3,12 @@
 // loops see beyond it, one mechanism for every kind of copy. A periodic
 // direction copies the particles near one side, shifted by the box length,
 // beyond the other; a symmetry plane (OpenFOAM's symmetryPlane) copies the
-// particles near it as their mirror images, velocities and tensors reflected.
+// particles near it as their mirror images, velocities and tensors reflected;
+// in a decomposed run each image (the particle itself included) also goes to
+// every other rank whose subdomain it comes near (ProcessorHalo).
 
 #include "core/Dimension.H"
+#include "parallel/Decomposition.H"
 #include "particles/ParticleSet.H"
 
 #include <array>
@@ -45,8 +48,10 @@ public:
     void wrap(ParticleSet& particles) const;
 
     //- Rebuild the halo copies of every real particle within width of a
-    //- periodic side or a symmetry plane (edges and corners included).
-    void build(ParticleSet& particles, scalar width) const;
+    //- periodic side or a symmetry plane (edges and corners included) and,
+    //- given a decomposition, the processor copies of every image within
+    //- width of another rank's subdomain (collective).
+    void build(ParticleSet& particles, scalar width, const Decomposition* decomposition = nullptr) const;
 
 private:
     //- Which directions are periodic.

@@ -59,6 +59,7 @@ void ParticleSet::resize(size_t n)
     haloSource_.clear();
     haloSigns_.clear();
     haloOffset_.clear();
+    processorHalo_ = ProcessorHalo();
     position.resize(n, Vector::Zero());
     velocity.resize(n, Vector::Zero());
     density.resize(n, 0.0);
@@ -111,6 +112,38 @@ void ParticleSet::clearHalo()
     haloSource_.clear();
     haloSigns_.clear();
     haloOffset_.clear();
+    processorHalo_ = ProcessorHalo();
+}
+
+void ParticleSet::setProcessorHalo(ProcessorHalo halo)
+{
+    processorHalo_ = std::move(halo);
+    const size_t total = size() + processorHalo_.received();
+    forEachField([&](auto& field) { field.resize(total); });
+    exchangeState(true);
+}
+
+void ParticleSet::exchangeState(bool everything)
+{
+    using Copy = ProcessorHalo::Copy;
+    const size_t first = nReal_ + haloSource_.size();
+    const auto keep = [](size_t) { return false; };
+    const auto same = [](const auto& value, const Copy&) { return value; };
+    processorHalo_.exchange
+    (
+        position, first, [](const Vector& x, const Copy& c) { return Vector(c.signs.cwiseProduct(x) + c.offset); }, keep
+    );
+    processorHalo_.exchange(velocity, first, [](const Vector& v, const Copy& c) { return Vector(c.signs.cwiseProduct(v)); }, keep);
+    processorHalo_.exchange(density, first, same, keep);
+    for (size_t e = 0; e < extra.size(); ++e)
+    {
+        processorHalo_.exchange(extra[e], first, [&](scalar value, const Copy& c) { return extraSign(e, c.signs)*value; }, keep);
+    }
+    if (!everything) return;
+    processorHalo_.exchange(mass, first, same, keep);
+    processorHalo_.exchange(type, first, same, keep);
+    processorHalo_.exchange(group, first, same, keep);
+    processorHalo_.exchange(id, first, same, keep);
 }
 
 void ParticleSet::appendHalo(int source, const Vector& signs, const Vector& offset)
@@ -140,6 +173,7 @@ void ParticleSet::updateHalo()
         density[i] = density[s];
         for (size_t e = 0; e < extra.size(); ++e) extra[e][i] = extraSign(e, signs)*extra[e][s];
     }
+    exchangeState(false);
 }
 
 void ParticleSet::mapReal(size_t i, const Vector& signs, const Vector& offset)

@@ -2,10 +2,13 @@
 // Structure-of-arrays particle fields: material and boundary particles in one
 // set, real particles first, then halo copies (periodic images and mirror
 // images across symmetry planes), each its source seen through a reflection
-// and a shift: x' = S x + b with S = diag(signs), signs +1 or -1 per axis.
+// and a shift: x' = S x + b with S = diag(signs), signs +1 or -1 per axis;
+// last, in a decomposed run, the copies other ranks send (ProcessorHalo),
+// seen the same way.
 
 #include "core/Dimension.H"
 #include "io/FieldData.H"
+#include "parallel/ProcessorHalo.H"
 #include "particles/ParticleType.H"
 
 #include <string>
@@ -67,6 +70,13 @@ public:
     //- signs and then shifted by offset.
     void appendHalo(int source, const Vector& signs, const Vector& offset);
 
+    //- Append the copies other ranks send (after the local ones; collective
+    //- among the neighbouring ranks).
+    void setProcessorHalo(ProcessorHalo halo);
+
+    //- The processor copies' exchange (empty in a serial run).
+    const ProcessorHalo& processorHalo() const { return processorHalo_; }
+
     //- Refresh the halo copies from their sources (positions mapped again).
     void updateHalo();
 
@@ -90,6 +100,13 @@ public:
             if (wallsOnly && type[copy] != boundary) continue;
             field[copy] = reflected(field[haloSource_[k]], haloSigns_[k]);
         }
+        const size_t first = nReal_ + haloSource_.size();
+        processorHalo_.exchange
+        (
+            field, first,
+            [](const T& value, const ProcessorHalo::Copy& c) { return reflected(value, c.signs); },
+            [&](size_t k) { return wallsOnly && type[first + k] != boundary; }
+        );
     }
 
     //- A scalar seen through a reflection: unchanged.
@@ -120,6 +137,10 @@ private:
     //- The sign extra field e takes under the reflection signs.
     scalar extraSign(size_t e, const Vector& signs) const;
 
+    //- Refresh the processor copies of the state fields (all of them if
+    //- everything, else those that change within a step).
+    void exchangeState(bool everything);
+
     //- Apply f to every per-particle field (the extra fields included).
     template<class Function>
     void forEachField(Function&& f)
@@ -142,6 +163,8 @@ private:
     std::vector<Vector> haloSigns_;
     //- Shift of each halo copy after its reflection.
     std::vector<Vector> haloOffset_;
+    //- The copies exchanged with other ranks.
+    ProcessorHalo processorHalo_;
 };
 
 } // namespace gsph

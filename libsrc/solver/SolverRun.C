@@ -6,6 +6,7 @@
 #include "io/AtomicDirectory.H"
 #include "io/TimeName.H"
 #include "io/VtkWriter.H"
+#include "parallel/Communicator.H"
 #include "particles/ParticleType.H"
 
 #include <cmath>
@@ -35,17 +36,17 @@ std::string show(const Vector& v)
 SolverRun::SolverRun(const Application& app)
 :
     app_(app),
-    case_(SphCase::read(app.caseDir()))
+    case_(app.parallel() ? SphCase::readDecomposed(app.caseDir()) : SphCase::read(app.caseDir()))
 {
-    AtomicDirectory::removeStale(app.caseDir());
+    AtomicDirectory::removeStale(case_.timeRoot);
     t_ = case_.start.time;
     step_ = case_.start.timeIndex;
     case_.control->scheduleAfter(t_);
     if (case_.control->writeVtk())
     {
-        vtk_ = std::make_unique<VtkWriter>(app.caseDir()/"VTK", app.caseDir().filename().string());
+        vtk_ = std::make_unique<VtkWriter>(case_.timeRoot/"VTK", app.caseDir().filename().string());
     }
-    for (const auto& [time, name] : listTimes(app.caseDir()))
+    for (const auto& [time, name] : listTimes(case_.timeRoot))
     {
         if (time > t_) continue;
         written_.push_back(name);
@@ -57,38 +58,35 @@ SolverRun::~SolverRun() = default;
 void SolverRun::checkState() const
 {
     const ParticleSet& p = case_.system->particles();
-    for (size_t i = 0; i < p.nReal(); ++i)
+    std::string reason;
+    for (size_t i = 0; i < p.nReal() && reason.empty(); ++i)
     {
         const bool finite = p.position[i].allFinite() && p.velocity[i].allFinite()
             && std::isfinite(p.density[i]);
         if (!finite)
         {
-            throw FatalError
-            (
+            reason =
                 "particle " + std::to_string(p.id[i]) + " at " + show(p.position[i])
               + " has a non-finite position, velocity or density at time "
               + timeName(t_, 10) + " (step " + std::to_string(step_) + "). "
                 "Likely causes: a step too large for the forces (lower maxCo), "
                 "a viscosity too large for the chosen stress treatment, "
-                "or particles packed too closely at start.",
-                "time " + timeName(t_, 10)
-            );
+                "or particles packed too closely at start.";
         }
     }
-    const long escaped = case_.system->boundaries().escaped(p);
+    const long escaped = reason.empty() ? case_.system->boundaries().escaped(p) : -1;
     if (escaped >= 0)
     {
-        throw FatalError
-        (
+        reason =
             "particle " + std::to_string(p.id[escaped]) + " at "
           + show(p.position[escaped]) + " left the domain "
           + show(case_.system->boundaries().domainMin()) + " - "
           + show(case_.system->boundaries().domainMax()) + " at time " + timeName(t_, 10)
           + ". Likely causes: walls too thin for the kernel support (use more layers), "
-            "a sound speed too low for the flow speed (raise c0), or an unstable step.",
-            "time " + timeName(t_, 10)
-        );
+            "a sound speed too low for the flow speed (raise c0), or an unstable step.";
     }
+    // Collective: a failure on one rank stops every rank with its message.
+    Communicator::world().throwIfAnyFailed(reason, "time " + timeName(t_, 10));
 }
 
 std::string SolverRun::write()
@@ -102,6 +100,10 @@ std::string SolverRun::write()
     out.state["restSince"] = case_.rest.restSince();
     for (const auto& [key, value] : case_.integrator->state()) out.state[key] = value;
     out.fields = p.stateFields();
+    if (const ProcessorDomain* domain = case_.system->domain())
+    {
+        out.uniform["decomposition"] = domain->decomposition().text();
+    }
     FieldData derived = case_.system->derivedFields();
     auto& isStatic = derived.labels["static"];
     isStatic.resize(p.nReal());
@@ -111,12 +113,17 @@ std::string SolverRun::write()
     }
     for (auto& [name, values] : derived.scalars) out.fields.scalars[name] = std::move(values);
     out.fields.labels["static"] = std::move(isStatic);
-    const auto dir = out.write(case_.caseDir, case_.control->format(), case_.control->precision());
+    const auto dir = out.write(case_.timeRoot, case_.control->format(), case_.control->precision());
     const std::string name = dir.filename().string();
     if (vtk_)
     {
         std::vector<Vector> points(p.position.begin(), p.position.begin() + p.nReal());
         vtk_->write(t_, points, out.fields);
+        const Communicator& comm = Communicator::world();
+        if (comm.parallel() && comm.master())
+        {
+            vtk_->writeDecomposedPvd(case_.caseDir/"VTK"/(case_.caseDir.filename().string() + ".pvd"), comm.size());
+        }
     }
     if (written_.empty() || written_.back() != name) written_.push_back(name);
     purge();
@@ -132,8 +139,8 @@ void SolverRun::purge()
         // written_[0] is the initial state: always kept. The old time is first
         // renamed to a hidden name, so a kill while removing it never leaves a
         // half-deleted time directory (removeStale clears the rest).
-        const auto old = case_.caseDir/written_[1];
-        const auto hidden = case_.caseDir/("." + written_[1] + ".tmp." + std::to_string(::getpid()));
+        const auto old = case_.timeRoot/written_[1];
+        const auto hidden = case_.timeRoot/("." + written_[1] + ".tmp." + std::to_string(::getpid()));
         std::filesystem::rename(old, hidden);
         std::filesystem::remove_all(hidden);
         written_.erase(written_.begin() + 1);
@@ -154,13 +161,20 @@ void SolverRun::logWrite(const std::string& name) const
         maxSpeed = std::max(maxSpeed, std::sqrt(speed2));
         if (std::sqrt(speed2) >= case_.staticSpeed) ++moving;
     }
+    const Communicator& comm = Communicator::world();
+    kinetic = comm.sum(kinetic);
+    maxSpeed = comm.max(maxSpeed);
+    const long movingAll = comm.sum(static_cast<long>(moving));
+    const long material = comm.sum(static_cast<long>(p.nMaterial()));
+    const long leaked = comm.sum(static_cast<long>(case_.system->boundaries().leaked(p)));
+    const double mass = comm.sum(p.materialMass());
     std::cout << "Time = " << timeName(t_, 10) << "\n"
               << "deltaT = " << deltaT_ << "  (limited by " << binding_ << "), step "
               << step_ << "\n"
               << "Kinetic energy = " << kinetic << " J  max speed = " << maxSpeed
-              << " m/s  moving particles = " << moving << " of " << p.nMaterial() << "\n"
-              << "Leaked particles = " << case_.system->boundaries().leaked(p)
-              << "  material mass = " << std::setprecision(12) << p.materialMass()
+              << " m/s  moving particles = " << movingAll << " of " << material << "\n"
+              << "Leaked particles = " << leaked
+              << "  material mass = " << std::setprecision(12) << mass
               << std::setprecision(6) << "\n"
               << "Writing time " << name << "\n"
               << app_.timesLine() << "\n\n" << std::flush;
@@ -173,15 +187,19 @@ void SolverRun::logSummary() const
     const double wall = app_.clockTime();
     double parts = 0;
     for (int k = 0; k < Profiler::nParts; ++k) parts += prof.seconds(Profiler::Part(k));
+    const Communicator& comm = Communicator::world();
+    const long real = comm.sum(static_cast<long>(p.nReal()));
+    const long material = comm.sum(static_cast<long>(p.nMaterial()));
+    const double allParticleSteps = comm.sum(particleSteps_);
     std::cout << "Summary\n"
-              << "    particles            : " << p.nReal() << " (material " << p.nMaterial()
-              << ", boundary " << p.nReal() - p.nMaterial() << ")\n"
+              << "    particles            : " << real << " (material " << material
+              << ", boundary " << real - material << ")\n"
               << "    steps                : " << stepsThisRun_ << "\n"
               << "    force evaluations    : "
               << stepsThisRun_*case_.integrator->evaluationsPerStep() + (stepsThisRun_ > 0) << "\n"
               << "    simulated time       : " << t_ - case_.start.time << " s\n"
               << "    wall time            : " << wall << " s\n"
-              << "    particle-steps per s : " << (wall > 0 ? particleSteps_/wall : 0) << "\n"
+              << "    particle-steps per s : " << (wall > 0 ? allParticleSteps/wall : 0) << "\n"
               << "    share of wall time   :";
     for (int k = 0; k < Profiler::nParts; ++k)
     {
@@ -193,6 +211,23 @@ void SolverRun::logSummary() const
     std::cout << ", other " << std::fixed << std::setprecision(1)
               << 100*std::max(0.0, wall - parts)/std::max(wall, 1e-12) << "%\n"
               << std::defaultfloat << std::setprecision(6);
+    if (const ProcessorDomain* domain = case_.system->domain())
+    {
+        // The processor halo: copies received per real particle, and the doubles sent per step.
+        const double received = static_cast<double>(p.processorHalo().received());
+        const double fraction = p.nReal() > 0 ? received/static_cast<double>(p.nReal()) : 0;
+        const double perStep = stepsThisRun_ > 0
+            ? static_cast<double>(comm.doublesExchanged())/static_cast<double>(stepsThisRun_) : 0;
+        const long migrated = comm.sum(domain->migrated());
+        std::cout << "    ranks                : " << comm.size() << ", imbalance (largest over mean) "
+                  << domain->imbalance() << ", rebalances " << domain->rebalances();
+        if (domain->rebalances() > 0) std::cout << " (last left " << domain->imbalanceAfterRebalance() << ")";
+        std::cout << ", particles migrated " << migrated << "\n"
+                  << "    processor halo       : copies per real particle mean "
+                  << comm.sum(fraction)/comm.size() << ", largest " << comm.max(fraction)
+                  << "; sent per step per rank mean " << comm.sum(perStep)/comm.size()*8/1024
+                  << " KiB, largest " << comm.max(perStep)*8/1024 << " KiB\n";
+    }
 }
 
 int SolverRun::run()
@@ -201,8 +236,11 @@ int SolverRun::run()
     SphSystem& system = *case_.system;
     TimeControl& control = *case_.control;
     const ParticleSet& p = system.particles();
-    std::cout << "Starting from time " << case_.startName << ": " << p.nReal() << " particles ("
-              << p.nMaterial() << " material), h = " << system.h() << " m, time scheme "
+    const Communicator& comm = Communicator::world();
+    std::cout << "Starting from time " << case_.startName << ": " << comm.sum(static_cast<long>(p.nReal()))
+              << " particles (" << comm.sum(static_cast<long>(p.nMaterial())) << " material";
+    if (comm.parallel()) std::cout << " on " << comm.size() << " ranks";
+    std::cout << "), h = " << system.h() << " m, time scheme "
               << case_.integrator->name();
     if (system.sidewalls())
     {
@@ -258,10 +296,11 @@ int SolverRun::run()
         {
             if (p.type[i] == material) maxSpeed = std::max(maxSpeed, p.velocity[i].norm());
         }
+        maxSpeed = comm.max(maxSpeed);
         const bool atRest = case_.rest.update(t_, maxSpeed);
-        const bool stop = StopSignal::requested();
+        const bool stop = comm.any(StopSignal::requested());
         if (atRest) reason = "the material came to rest";
-        if (stop) reason = "stopped by signal " + std::to_string(StopSignal::signal());
+        if (stop) reason = "stopped by signal " + std::to_string(comm.max(static_cast<long>(StopSignal::signal())));
         const bool writeNow = control.writeDue(t_, step_) || control.finished(t_) || atRest || stop;
 
         // Rebuilding the lists at every written time makes a run resumed from

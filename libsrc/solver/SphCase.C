@@ -3,6 +3,9 @@
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
 #include "io/TimeName.H"
+#include "parallel/Communicator.H"
+
+#include <cmath>
 
 namespace gsph
 {
@@ -44,8 +47,81 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
 
 SphCase SphCase::read(const std::filesystem::path& caseDir)
 {
+    const TimeControl control(readDict(caseDir, "system/controlDict"));
+    return readAt(caseDir, caseDir, startDirectory(caseDir, control));
+}
+
+SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
+{
+    const Communicator& comm = Communicator::world();
+    const std::filesystem::path root = caseDir/("processor" + std::to_string(comm.rank()));
+    std::string reason;
+    std::string where;
+    std::vector<std::pair<scalar, std::string>> times;
+    scalar wanted = 0;
+    bool latest = true;
+    try
+    {
+        const TimeControl control(readDict(caseDir, "system/controlDict"));
+        latest = control.startFromLatest();
+        wanted = control.startTime();
+        if (!std::filesystem::is_directory(root))
+        {
+            throw FatalError("a -parallel run needs the decomposed case: run decomposePar first", FatalError::inDirectory(root));
+        }
+        times = listTimes(root);
+        if (times.empty()) throw FatalError("no time directory (run decomposePar first)", FatalError::inDirectory(root));
+    }
+    catch (const FatalError& e)
+    {
+        reason = e.reason();
+        where = e.where();
+    }
+    comm.throwIfAnyFailed(reason, where);
+    // The latest time every rank has: a run stopped while writing left it on some ranks only.
+    if (latest) wanted = comm.min(times.back().first);
+    std::string startName;
+    for (const auto& [t, name] : times)
+    {
+        if (std::abs(t - wanted) <= 1e-9*std::max(1.0, std::abs(t))) startName = name;
+    }
+    comm.throwIfAnyFailed
+    (
+        startName.empty() ? "no time directory for time " + std::to_string(wanted) + " (the other ranks have it)" : "",
+        FatalError::inDirectory(root)
+    );
+    SphCase c;
+    try
+    {
+        c = readAt(caseDir, root, startName);
+        const auto cuts = c.start.uniform.find("decomposition");
+        const std::filesystem::path cutsFile = root/startName/"uniform"/"decomposition";
+        if (cuts == c.start.uniform.end())
+        {
+            throw FatalError("missing: the cuts of the decomposition (run decomposePar again)", FatalError::inFile(cutsFile));
+        }
+        Decomposition decomposition = Decomposition::read(Dictionary::readString(cuts->second, cutsFile.string()));
+        c.system->decompose(std::make_unique<ProcessorDomain>(readDict(caseDir, "system/decomposeParDict"), std::move(decomposition)));
+    }
+    catch (const FatalError& e)
+    {
+        reason = e.reason();
+        where = e.where();
+    }
+    comm.throwIfAnyFailed(reason, where);
+    return c;
+}
+
+SphCase SphCase::readAt
+(
+    const std::filesystem::path& caseDir,
+    const std::filesystem::path& timeRoot,
+    const std::string& startName
+)
+{
     SphCase c;
     c.caseDir = caseDir;
+    c.timeRoot = timeRoot;
     const Dictionary controlDict = readDict(caseDir, "system/controlDict");
     c.control = std::make_unique<TimeControl>(controlDict);
 
@@ -92,8 +168,8 @@ SphCase SphCase::read(const std::filesystem::path& caseDir)
         }
     }
 
-    c.startName = startDirectory(caseDir, *c.control);
-    const std::filesystem::path startDir = caseDir/c.startName;
+    c.startName = startName;
+    const std::filesystem::path startDir = timeRoot/c.startName;
     c.start = TimeDirectory::read(startDir);
     ParticleSet particles = ParticleSet::fromFields(c.start.fields, "time directory '" + startDir.string() + "'");
 

@@ -20,6 +20,8 @@ struct SphCase
 {
     //- The case folder.
     std::filesystem::path caseDir;
+    //- Where the time directories are: the case folder, or processorN in a decomposed run.
+    std::filesystem::path timeRoot;
     //- Time and write control.
     std::unique_ptr<TimeControl> control;
     //- Run-until-rest detector (disabled unless system/controlDict has runUntilRest).
@@ -37,6 +39,20 @@ struct SphCase
 
     //- Read the case; every error names the file, line and key.
     static SphCase read(const std::filesystem::path& caseDir);
+
+    //- Read this rank's part of a decomposed case (processorN, from the latest
+    //- time every rank has, or startTime) with system/decomposeParDict; collective:
+    //- an error on any rank is thrown on all of them.
+    static SphCase readDecomposed(const std::filesystem::path& caseDir);
+
+private:
+    //- Read the case with its time directories under timeRoot, starting from startName.
+    static SphCase readAt
+    (
+        const std::filesystem::path& caseDir,
+        const std::filesystem::path& timeRoot,
+        const std::string& startName
+    );
 };
 
 } // namespace gsph

@@ -1,6 +1,7 @@
 #include "sph/SphSystem.H"
 
 #include "neighbours/NeighbourLoop.H"
+#include "parallel/Communicator.H"
 #include "particles/ParticleType.H"
 #include "rheology/Newtonian.H"
 #include "sph/PairInteractions.H"
@@ -98,7 +99,7 @@ void SphSystem::prepare(scalar t, bool forceRebuild)
             rebuild = (particles_.position[i] - positionAtBuild_[i]).squaredNorm() > limit2;
         }
     }
-    if (rebuild) rebuildNeighbours();
+    if (Communicator::world().any(rebuild)) rebuildNeighbours();
     else particles_.updateHalo();
 }
 
@@ -106,10 +107,14 @@ void SphSystem::rebuildNeighbours()
 {
     particles_.clearHalo();
     boundaries_.halo().wrap(particles_);
+    if (domain_) domain_->distribute(particles_);
     sorter_.build(particles_.position, particles_.nReal(), cellSize_);
     particles_.permute(sorter_.sorted());
     slices_ = sorter_.sliceStarts();
-    if (boundaries_.halo().any()) boundaries_.halo().build(particles_, cellSize_);
+    if (boundaries_.halo().any() || domain_)
+    {
+        boundaries_.halo().build(particles_, cellSize_, domain_ ? &domain_->decomposition() : nullptr);
+    }
     cells_.build(particles_.position, particles_.size(), cellSize_);
     neighbours_.build(cells_, particles_.position, particles_.nReal(), cellSize_);
     if (needsWallPartners()) walls_.build(neighbours_, particles_.type.data(), particles_.nReal());
@@ -643,7 +648,9 @@ TimeStepLimits SphSystem::limits() const
         const scalar nu = static_cast<const Newtonian*>(rheology_.get())->nu();
         if (nu > 0) limits.viscous = 0.125*h_*h_/nu;
     }
-    return limits;
+    std::vector<double> all{limits.force, limits.acoustic, limits.viscous};
+    Communicator::world().min(all);
+    return TimeStepLimits{all[0], all[1], all[2]};
 }
 
 void SphSystem::advanceStress(const std::vector<std::vector<scalar>>& extraAtStart, scalar dt)

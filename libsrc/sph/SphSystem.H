@@ -13,6 +13,7 @@
 #include "kernels/KernelTable.H"
 #include "neighbours/CellList.H"
 #include "neighbours/NeighbourList.H"
+#include "parallel/ProcessorDomain.H"
 #include "particles/ParticleSet.H"
 #include "rheology/Rheology.H"
 #include "sph/CoulombFriction.H"
@@ -52,8 +53,15 @@ public:
     const ParticleSet& particles() const { return particles_; }
 
     //- Apply boundary motion and removal at time t; wrap, reorder and rebuild the
-    //- neighbour lists if forced, if particles were removed, or if one moved half the skin.
+    //- neighbour lists if forced, if particles were removed, or if one moved half
+    //- the skin (on any rank: collective).
     void prepare(scalar t, bool forceRebuild = false);
+
+    //- Run on this rank's subdomain of a decomposed case from now on.
+    void decompose(std::unique_ptr<ProcessorDomain> domain) { domain_ = std::move(domain); }
+
+    //- This rank's subdomain (null in a serial run).
+    const ProcessorDomain* domain() const { return domain_.get(); }
 
     //- Number of neighbour-list rebuilds so far.
     long rebuilds() const { return rebuilds_; }
@@ -70,7 +78,7 @@ public:
     //- Accelerations of the real particles (gravity included).
     const std::vector<Vector>& acceleration() const { return acceleration_; }
 
-    //- Step limits at the state of the last computeRates().
+    //- Step limits at the state of the last computeRates(), over all ranks (collective).
     TimeStepLimits limits() const;
 
     //- Advance the stress treatment's state from its start-of-step value over dt.
@@ -220,6 +228,8 @@ private:
     std::unique_ptr<SidewallFriction> sidewalls_;
     //- The side walls' friction on each particle.
     CoulombFriction sidewallFriction_;
+    //- This rank's subdomain (null in a serial run).
+    std::unique_ptr<ProcessorDomain> domain_;
     //- Where each slice of the neighbour sort starts (the blocks of the symmetric pair loop).
     std::vector<int> slices_;
     //- Positions of the real particles when the lists were built.

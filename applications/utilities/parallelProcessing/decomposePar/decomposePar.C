@@ -1,0 +1,142 @@
+// decomposePar: cut a case into the subdomains of system/decomposeParDict and
+// write each one's particles, every field and the run state of one time
+// (the latest, or -time) to processor<N>/<time>/, with the cuts in
+// processor<N>/<time>/uniform/decomposition. Then:
+//     mpirun -np N granularSPHFoam -parallel
+//
+// system/decomposeParDict:
+//     numberOfSubdomains  4;
+//     method              recursiveBisection;   // or slabs
+//     slabsCoeffs         { axis longest; }      // x, y, z or longest
+//     maxImbalance        1.2;                   // recut when the largest rank holds
+//                                                // more than 1.2 times the mean (0: never)
+
+#include "core/Application.H"
+#include "core/FatalError.H"
+#include "io/Dictionary.H"
+#include "io/TimeDirectory.H"
+#include "io/TimeName.H"
+#include "parallel/Communicator.H"
+#include "parallel/Decomposition.H"
+#include "parallel/DecompositionMethod.H"
+#include "parallel/ProcessorDomain.H"
+#include "timeControl/TimeControl.H"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+using namespace gsph;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+//- The elements of values whose owner is rank.
+template<class T>
+std::vector<T> part(const std::vector<T>& values, const std::vector<int>& owner, int rank)
+{
+    std::vector<T> result;
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+        if (owner[i] == rank) result.push_back(values[i]);
+    }
+    return result;
+}
+
+//- The time directory to decompose: -time, or the latest.
+std::string chosenTime(const fs::path& caseDir, const boost::program_options::variables_map& options)
+{
+    const auto times = listTimes(caseDir);
+    if (times.empty()) throw FatalError("no time directory to decompose (run particleGen first)", FatalError::inDirectory(caseDir));
+    if (!options.count("time")) return times.back().second;
+    const double wanted = options["time"].as<double>();
+    for (const auto& [t, name] : times)
+    {
+        if (std::abs(t - wanted) <= 1e-9*std::max(1.0, std::abs(t))) return name;
+    }
+    throw FatalError("no time directory for time " + std::to_string(wanted), "-time");
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    boost::program_options::options_description extra("decomposePar");
+    extra.add_options()
+        ("time", boost::program_options::value<double>(), "decompose this time (default: the latest)")
+        ("force", "remove existing processor* directories first");
+    return Application::main
+    (
+        argc, argv, "decomposePar",
+        "Cuts the case's latest (or -time) time directory into the subdomains of\n"
+        "system/decomposeParDict and writes them to processor<N>/<time>/.",
+        extra,
+        [](Application& app)
+        {
+            const fs::path caseDir = app.caseDir();
+            const Dictionary dict = Dictionary::readFile(caseDir/"system/decomposeParDict");
+            std::vector<std::string> keys{"numberOfSubdomains", "method", "maxImbalance"};
+            for (const auto& name : DecompositionMethod::Selector::names()) keys.push_back(name + "Coeffs");
+            dict.checkKeys(keys);
+            const int parts = dict.getBounded<int>("numberOfSubdomains", 1, 1 << 24);
+            const auto method = DecompositionMethod::create(dict);
+            dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6);
+            const TimeControl control(Dictionary::readFile(caseDir/"system/controlDict"));
+
+            std::vector<fs::path> existing;
+            for (const auto& entry : fs::directory_iterator(caseDir))
+            {
+                const std::string name = entry.path().filename().string();
+                if (entry.is_directory() && name.rfind("processor", 0) == 0) existing.push_back(entry.path());
+            }
+            if (!existing.empty() && !app.options().count("force"))
+            {
+                throw FatalError
+                (
+                    "the case is decomposed already; use -force to replace the processor directories",
+                    FatalError::inDirectory(existing.front())
+                );
+            }
+            for (const auto& dir : existing) fs::remove_all(dir);
+
+            const std::string timeName = chosenTime(caseDir, app.options());
+            const TimeDirectory whole = TimeDirectory::read(caseDir/timeName);
+            const auto found = whole.fields.vectors.find("position");
+            if (found == whole.fields.vectors.end())
+            {
+                throw FatalError("missing particle field 'position'", FatalError::inDirectory(caseDir/timeName));
+            }
+            const std::vector<Vector>& x = found->second;
+            const size_t n = whole.fields.size();
+            const Decomposition decomposition = Decomposition::build(*method, parts, x, n, Communicator::world());
+            std::vector<int> owner(n);
+            std::vector<long> counts(static_cast<size_t>(parts), 0);
+            for (size_t i = 0; i < n; ++i)
+            {
+                owner[i] = decomposition.owner(x[i]);
+                ++counts[owner[i]];
+            }
+            std::cout << "Decomposing time " << timeName << ": " << n << " particles into " << parts
+                      << " subdomains by " << method->name() << "\n";
+            for (int r = 0; r < parts; ++r)
+            {
+                TimeDirectory sub;
+                sub.time = whole.time;
+                sub.timeIndex = whole.timeIndex;
+                sub.state = whole.state;
+                for (const auto& [name, values] : whole.fields.scalars) sub.fields.scalars[name] = part(values, owner, r);
+                for (const auto& [name, values] : whole.fields.vectors) sub.fields.vectors[name] = part(values, owner, r);
+                for (const auto& [name, values] : whole.fields.labels) sub.fields.labels[name] = part(values, owner, r);
+                sub.uniform["decomposition"] = decomposition.text();
+                const fs::path root = caseDir/("processor" + std::to_string(r));
+                fs::create_directories(root);
+                sub.write(root, control.format(), control.precision());
+                std::cout << "    processor" << r << " : " << counts[r] << " particles\n";
+            }
+            std::cout << "Imbalance (largest over mean) " << std::setprecision(4)
+                      << ProcessorDomain::imbalanceOf(counts) << "\n\nEnd\n";
+            return 0;
+        }
+    );
+}

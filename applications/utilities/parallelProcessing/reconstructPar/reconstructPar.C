@@ -1,0 +1,150 @@
+// reconstructPar: merge the processor<N>/<time>/ directories of a decomposed
+// run back into <time>/ of the case, particle by particle, ordered by id:
+// every field and the run state, so the case continues serially or is
+// post-processed as any other. All times by default; -latestTime or -time
+// picks one. A time missing on some processor is reported and skipped
+// (a run stopped while writing).
+
+#include "core/Application.H"
+#include "core/FatalError.H"
+#include "io/Dictionary.H"
+#include "io/TimeDirectory.H"
+#include "io/TimeName.H"
+#include "timeControl/TimeControl.H"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <numeric>
+
+using namespace gsph;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+//- Append the fields of part to whole, checking that both have the same fields.
+void append(FieldData& whole, const FieldData& part, bool first, const fs::path& where)
+{
+    const auto merge = [&](auto& into, const auto& from)
+    {
+        if (!first && into.size() != from.size())
+        {
+            throw FatalError("the processors' time directories hold different fields", FatalError::inDirectory(where));
+        }
+        for (const auto& [name, values] : from)
+        {
+            if (!first && !into.count(name))
+            {
+                throw FatalError("field '" + name + "' is not on processor0", FatalError::inDirectory(where));
+            }
+            auto& target = into[name];
+            target.insert(target.end(), values.begin(), values.end());
+        }
+    };
+    merge(whole.scalars, part.scalars);
+    merge(whole.vectors, part.vectors);
+    merge(whole.labels, part.labels);
+}
+
+//- Reorder every field of data by order.
+void reorder(FieldData& data, const std::vector<size_t>& order)
+{
+    const auto apply = [&](auto& fields)
+    {
+        for (auto& [name, values] : fields)
+        {
+            auto sorted = values;
+            for (size_t k = 0; k < order.size(); ++k) sorted[k] = values[order[k]];
+            values.swap(sorted);
+        }
+    };
+    apply(data.scalars);
+    apply(data.vectors);
+    apply(data.labels);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    boost::program_options::options_description extra("reconstructPar");
+    extra.add_options()
+        ("latestTime", "reconstruct the latest time only")
+        ("time", boost::program_options::value<double>(), "reconstruct this time only");
+    return Application::main
+    (
+        argc, argv, "reconstructPar",
+        "Merges the processor<N>/<time>/ directories of a decomposed run into <time>/.",
+        extra,
+        [](Application& app)
+        {
+            const fs::path caseDir = app.caseDir();
+            const TimeControl control(Dictionary::readFile(caseDir/"system/controlDict"));
+            std::vector<fs::path> roots;
+            while (fs::is_directory(caseDir/("processor" + std::to_string(roots.size()))))
+            {
+                roots.push_back(caseDir/("processor" + std::to_string(roots.size())));
+            }
+            if (roots.empty()) throw FatalError("no processor0 directory (run decomposePar first)", FatalError::inDirectory(caseDir));
+            auto times = listTimes(roots.front());
+            if (app.options().count("time"))
+            {
+                const double wanted = app.options()["time"].as<double>();
+                times.erase
+                (
+                    std::remove_if(times.begin(), times.end(), [&](const auto& t)
+                    {
+                        return std::abs(t.first - wanted) > 1e-9*std::max(1.0, std::abs(wanted));
+                    }),
+                    times.end()
+                );
+                if (times.empty()) throw FatalError("no time directory for time " + std::to_string(wanted), "-time");
+            }
+            else if (app.options().count("latestTime") && !times.empty()) times.erase(times.begin(), times.end() - 1);
+            std::cout << "Reconstructing " << times.size() << " times from " << roots.size() << " processors\n";
+            long written = 0;
+            for (const auto& [t, name] : times)
+            {
+                const auto missing = std::find_if(roots.begin(), roots.end(), [&](const fs::path& r) { return !fs::is_directory(r/name); });
+                if (missing != roots.end())
+                {
+                    std::cout << "    time " << name << ": not on " << missing->filename().string() << ", skipped\n";
+                    continue;
+                }
+                TimeDirectory whole;
+                for (size_t r = 0; r < roots.size(); ++r)
+                {
+                    const TimeDirectory part = TimeDirectory::read(roots[r]/name);
+                    if (r == 0)
+                    {
+                        whole.time = part.time;
+                        whole.timeIndex = part.timeIndex;
+                        whole.state = part.state;
+                    }
+                    append(whole.fields, part.fields, r == 0, roots[r]/name);
+                }
+                const auto ids = whole.fields.labels.find("id");
+                if (ids == whole.fields.labels.end()) throw FatalError("missing particle field 'id'", FatalError::inDirectory(roots.front()/name));
+                const size_t n = whole.fields.size();
+                std::vector<size_t> order(n);
+                std::iota(order.begin(), order.end(), size_t(0));
+                const std::vector<int>& id = ids->second;
+                std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return id[a] < id[b]; });
+                for (size_t k = 1; k < n; ++k)
+                {
+                    if (id[order[k]] == id[order[k - 1]])
+                    {
+                        throw FatalError("particle " + std::to_string(id[order[k]]) + " is on two processors", FatalError::inDirectory(roots.front()/name));
+                    }
+                }
+                reorder(whole.fields, order);
+                whole.write(caseDir, control.format(), control.precision());
+                std::cout << "    time " << name << ": " << n << " particles\n";
+                ++written;
+            }
+            std::cout << "\nEnd\n";
+            return written > 0 || times.empty() ? 0 : 1;
+        }
+    );
+}

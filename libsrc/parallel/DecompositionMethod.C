@@ -1,0 +1,26 @@
+#include "parallel/DecompositionMethod.H"
+
+#include "io/Dictionary.H"
+
+namespace gsph
+{
+
+std::unique_ptr<DecompositionMethod> DecompositionMethod::create(const Dictionary& dict)
+{
+    const std::string name = dict.getChoice("method", Selector::names());
+    const std::string coeffs = name + "Coeffs";
+    const Dictionary& sub = dict.isDict(coeffs) ? dict.subDict(coeffs) : Dictionary::empty(dict.fileName());
+    return Selector::create("decomposition method", name, dict.where("method"), sub);
+}
+
+int DecompositionMethod::longestAxis(const Vector& lo, const Vector& hi)
+{
+    int best = 0;
+    for (int d = 1; d < dim; ++d)
+    {
+        if (hi[d] - lo[d] > hi[best] - lo[best]) best = d;
+    }
+    return best;
+}
+
+} // namespace gsph
