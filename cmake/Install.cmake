@@ -75,5 +75,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # another project, the Eigen and Boost headers the library's headers include.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "gnuplot-nox | gnuplot, python3, libeigen3-dev, libboost-dev, libboost-program-options-dev")
+    "gnuplot-nox | gnuplot, python3, libeigen3-dev, libboost-dev, libboost-program-options-dev, openmpi-bin")
 include(CPack)

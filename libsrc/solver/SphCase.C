@@ -65,6 +65,18 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
         const TimeControl control(readDict(caseDir, "system/controlDict"));
         latest = control.startFromLatest();
         wanted = control.startTime();
+        int decomposed = 0;
+        while (std::filesystem::is_directory(caseDir/("processor" + std::to_string(decomposed)))) ++decomposed;
+        if (decomposed > 0 && decomposed != comm.size())
+        {
+            throw FatalError
+            (
+                "the case is decomposed into " + std::to_string(decomposed) + " subdomains (processor0 to processor"
+              + std::to_string(decomposed - 1) + ") but the run has " + std::to_string(comm.size())
+              + " ranks; run mpirun -np " + std::to_string(decomposed) + ", or set numberOfSubdomains and run decomposePar -force",
+                FatalError::inFile(caseDir/"system/decomposeParDict")
+            );
+        }
         if (!std::filesystem::is_directory(root))
         {
             throw FatalError("a -parallel run needs the decomposed case: run decomposePar first", FatalError::inDirectory(root));

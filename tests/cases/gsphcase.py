@@ -123,6 +123,21 @@ def run(app, case, *args, threads=1, expect=0, timeout=900):
     return out
 
 
+def run_parallel(ranks, app, case, *args, threads=1, expect=0, timeout=900):
+    """Run an application on case under mpirun -np ranks (--oversubscribe: more ranks than
+    cores, and as root where the test machine runs as root); check its exit code; return its output."""
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads), OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    command = ["mpirun", "-np", str(ranks), "--oversubscribe", "--bind-to", "none",
+               os.path.join(BIN, app), "-case", case] + list(args)
+    proc = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env, timeout=timeout)
+    out = proc.stdout.decode(errors="replace")
+    if expect is not None and proc.returncode != expect:
+        print(out[-4000:])
+        fail("mpirun -np %d %s on %s exited %d, expected %d" % (ranks, app, case, proc.returncode, expect))
+    return out
+
+
 def execute(app, case, timeout):
     """Run an application on case with one thread; return (exit code, output), exit code None
     if it did not finish within timeout seconds."""

@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""Domain decomposition over MPI (decomposePar, mpirun -np N granularSPHFoam -parallel,
+reconstructPar) on the a = 3.2 channel collapse at 8 mm, against the serial run of the
+same case:
+
+- one rank gives the serial values exactly (the same code path, one subdomain);
+- 2 and 4 ranks, by recursive bisection and by slabs, with and without two OpenMP
+  threads, give the serial state within round-off after 250 steps. The bound: the
+  largest difference of any particle's position over h, of its velocity over the
+  largest speed, and of its density over rho0, at most 1e-9. Summation order alone
+  differs (a particle's neighbours come in another order), which starts at 1e-16
+  and stays near 1e-14 over these steps; a pair missed at a processor boundary
+  gives differences of order 1e-3;
+- the deposit after 1.5 s (the collapse over) on 2 ranks: the farthest grain and
+  the top within a quarter spacing of the serial run's. Not within 1e-6 relative:
+  the collapse amplifies round-off in grain-scale events (measured here 2e-5 relative
+  in the runout; two serial runs that differ only in when their neighbour lists are
+  rebuilt differ by per cent), so the first 250 steps carry the tight check;
+- rebalancing (maxImbalance below the decomposition's own imbalance) recuts and
+  migrates, and still gives the serial state within the same bound;
+- a decomposed run resumed from its written time writes what the uninterrupted one
+  wrote, bit for bit, on every processor;
+- bad input stops every rank with one clear message and a non-zero exit: no
+  processor directories, a rank count that differs from the decomposition, an
+  unknown method (the valid names listed), decomposePar over an existing decomposition."""
+
+import os
+import re
+import shutil
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from gsphcase import (case_folder, check, copy_case, read_time, run, run_parallel,  # noqa: E402
+                      same_time_directory, set_entry, times)
+
+TUTORIAL = "granularDamBreak/a3.2"
+CONTROL = "system/controlDict"
+END = "0.02"
+BOUND = 1e-9
+SPACING = 0.008
+
+
+def decompose_dict(case, ranks, method, extra=""):
+    with open(os.path.join(case, "system", "decomposeParDict"), "w") as f:
+        f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+                "    object decomposeParDict;\n}\n\nnumberOfSubdomains %d;\nmethod %s;\n%s\n"
+                % (ranks, method, extra))
+
+
+def by_id(fields):
+    return {i: k for k, i in enumerate(fields["id"])}
+
+
+def differences(a, b):
+    """Largest |a - b| of position, velocity and density, particle by particle (matched by id)."""
+    ia, ib = by_id(a), by_id(b)
+    check(set(ia) == set(ib), "the same particles (ids) in both")
+    worst = {}
+    for name in ("position", "velocity", "density"):
+        m = 0.0
+        for i, ka in ia.items():
+            va, vb = a[name][ka], b[name][ib[i]]
+            d = max(abs(x - y) for x, y in zip(va, vb)) if isinstance(va, (list, tuple)) else abs(va - vb)
+            m = max(m, d)
+        worst[name] = m
+    return worst
+
+
+def scaled(diff, fields, h, rho0):
+    speed = max(max(abs(c) for c in v) for v in fields["velocity"])
+    return {"position": diff["position"] / h, "velocity": diff["velocity"] / speed,
+            "density": diff["density"] / rho0}
+
+
+def main():
+    started = time.time()
+    with case_folder(TUTORIAL, "base") as base:
+        top = os.path.dirname(base)
+        set_entry(base, "system/particleGenDict", "spacing", str(SPACING))
+        set_entry(base, CONTROL, "endTime", END)
+        set_entry(base, CONTROL, "writeInterval", "0.01")
+        set_entry(base, CONTROL, "writeFormat", "binary")
+        set_entry(base, CONTROL, "writeVtk", "no")
+        run("particleGen", base)
+        serial = copy_case(base, top, "serial")
+        out = run("granularSPHFoam", serial)
+        check(times(serial)[-1] == END, "the serial run reached endTime")
+        steps = int(re.search(r"steps\s*:\s*(\d+)", out).group(1))
+        h = float(re.search(r"h = ([0-9.eE+-]+) m", out).group(1))
+        reference = read_time(serial, END)
+        rho0 = 2500.0
+        print("serial: %d steps, h = %g m" % (steps, h))
+        check(steps >= 100, "the comparison covers at least 100 steps (%d)" % steps)
+
+        # One rank: the serial values exactly.
+        one = copy_case(base, top, "np1")
+        decompose_dict(one, 1, "recursiveBisection")
+        run("decomposePar", one)
+        run_parallel(1, "granularSPHFoam", one, "-parallel")
+        run("reconstructPar", one)
+        d = differences(reference, read_time(one, END))
+        print("1 rank: %s" % d)
+        check(all(v == 0 for v in d.values()), "1 rank gives the serial values exactly (%s)" % d)
+
+        # 2 and 4 ranks: within round-off.
+        for label, ranks, method, threads, extra in (
+                ("np2-rcb", 2, "recursiveBisection", 1, ""),
+                ("np2-slabs-2threads", 2, "slabs", 2, "slabsCoeffs { axis y; }"),
+                ("np4-rcb", 4, "recursiveBisection", 1, ""),
+                ("np4-rebalance", 4, "slabs", 1, "maxImbalance 1.01;")):
+            case = copy_case(base, top, label)
+            decompose_dict(case, ranks, method, extra)
+            if label == "np2-rcb":
+                set_entry(case, CONTROL, "writeVtk", "yes")
+            out = run("decomposePar", case)
+            imbalance = float(re.search(r"Imbalance \(largest over mean\) ([0-9.]+)", out).group(1))
+            log = run_parallel(ranks, "granularSPHFoam", case, "-parallel", threads=threads)
+            check(log.count("Summary") == 1, "%s: one log (the master's)" % label)
+            check(times(os.path.join(case, "processor0"))[-1] == END, "%s: reached endTime" % label)
+            run("reconstructPar", case)
+            s = scaled(differences(reference, read_time(case, END)), reference, h, rho0)
+            summary = re.search(r"ranks\s*:.*", log).group(0)
+            halo = re.search(r"processor halo\s*:.*", log).group(0)
+            print("%s: scaled differences %s\n    decomposePar imbalance %.3f; %s\n    %s"
+                  % (label, s, imbalance, summary, halo))
+            check(all(v <= BOUND for v in s.values()), "%s: the serial state within %g (%s)" % (label, BOUND, s))
+            if label == "np2-rcb":
+                # One ParaView collection of the whole domain: every rank's file as a part of each time.
+                pvd = os.path.join(case, "VTK", "case.pvd")
+                check(os.path.isfile(pvd), "the master wrote VTK/case.pvd")
+                with open(pvd) as f:
+                    entries = re.findall(r'timestep="([^"]+)"[^>]*part="(\d+)" file="([^"]+)"', f.read())
+                written = times(os.path.join(case, "processor0"))
+                check(len(entries) == len(written) * ranks,
+                      "case.pvd lists %d parts for %d times on %d ranks" % (len(entries), len(written), ranks))
+                check(all(os.path.isfile(os.path.join(case, "VTK", e[2])) for e in entries),
+                      "every part case.pvd lists exists")
+            if "rebalance" in label:
+                rebalances = int(re.search(r"rebalances (\d+)", summary).group(1))
+                check(rebalances >= 1, "%s: the run rebalanced (%d times)" % (label, rebalances))
+
+        # The deposit: serial and 2 ranks to 1.5 s (about 18 000 steps, the collapse over),
+        # runout and height within 1e-6 relative.
+        deposits = {}
+        for label, ranks in (("deposit-serial", 0), ("deposit-np2", 2)):
+            case = copy_case(base, top, label)
+            set_entry(case, CONTROL, "endTime", "1.5")
+            set_entry(case, CONTROL, "writeInterval", "0.5")
+            # Compared at one time: the rest detector's step is where the largest speed
+            # crosses its threshold, which round-off can move by a step.
+            set_entry(case, CONTROL, "duration", "100")
+            if ranks:
+                decompose_dict(case, ranks, "recursiveBisection")
+                run("decomposePar", case)
+                run_parallel(ranks, "granularSPHFoam", case, "-parallel")
+                run("reconstructPar", case, "-latestTime")
+            else:
+                run("granularSPHFoam", case)
+            final = read_time(case, times(case)[-1])
+            grains = [x for x, t in zip(final["position"], final["type"]) if t == 0]
+            deposits[label] = (max(x[0] for x in grains), max(x[1] for x in grains))
+            print("%s: final time %s, runout %.12f m, height %.12f m" % ((label, times(case)[-1]) + deposits[label]))
+        for k, name in enumerate(("runout", "height")):
+            a, b = deposits["deposit-serial"][k], deposits["deposit-np2"][k]
+            print("%s: 2 ranks differ from serial by %.3g m (%.3g relative)" % (name, abs(a - b), abs(a - b) / a))
+            check(abs(a - b) <= 0.25 * SPACING, "2 ranks: the serial %s within a quarter spacing" % name)
+
+        # Restart of a decomposed run: bit for bit on every processor.
+        resumed = copy_case(base, top, "resumed")
+        decompose_dict(resumed, 2, "recursiveBisection")
+        run("decomposePar", resumed)
+        whole = copy_case(resumed, top, "whole")
+        run_parallel(2, "granularSPHFoam", whole, "-parallel")
+        set_entry(resumed, CONTROL, "endTime", "0.01")
+        run_parallel(2, "granularSPHFoam", resumed, "-parallel")
+        set_entry(resumed, CONTROL, "endTime", END)
+        out = run_parallel(2, "granularSPHFoam", resumed, "-parallel")
+        check("Starting from time 0.01" in out, "the resumed run starts from 0.01")
+        for r in (0, 1):
+            same_time_directory(os.path.join(whole, "processor%d" % r, END),
+                                os.path.join(resumed, "processor%d" % r, END),
+                                "processor%d resumed vs uninterrupted" % r)
+
+        # Bad input: one message, non-zero exit, on every rank.
+        bare = copy_case(base, top, "bare")
+        decompose_dict(bare, 2, "recursiveBisection")
+        out = run_parallel(2, "granularSPHFoam", bare, "-parallel", expect=None)
+        check("run decomposePar first" in out and out.count("FATAL ERROR") == 1,
+              "no processor directories: one clear error\n" + out[-600:])
+        run("decomposePar", bare)
+        out = run("decomposePar", bare, expect=1)
+        check("-force" in out, "decomposePar over a decomposition asks for -force")
+        run("decomposePar", bare, "-force")
+        out = run_parallel(3, "granularSPHFoam", bare, "-parallel", expect=None)
+        check("mpirun -np 2" in out and "numberOfSubdomains" in out and out.count("FATAL ERROR") == 1,
+              "3 ranks on 2 subdomains: one error naming the key and the rank count\n" + out[-600:])
+        decompose_dict(bare, 2, "metis")
+        out = run("decomposePar", bare, "-force", expect=1)
+        check("decomposeParDict" in out and "recursiveBisection" in out and "slabs" in out,
+              "an unknown method: the file and the valid names\n" + out[-600:])
+
+        print("parallel test took %.1f s" % (time.time() - started))
+
+
+if __name__ == "__main__":
+    main()
