@@ -43,6 +43,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials DESTINATION ${GSPH_SHARE} USE_
     PATTERN "postProcessing" EXCLUDE
     PATTERN "log.*" EXCLUDE
     PATTERN "runs" EXCLUDE
+    PATTERN "processor[0-9]*" EXCLUDE
     PATTERN "spacing0.00*" EXCLUDE
     PATTERN "treatmentStudy.run" EXCLUDE
     PATTERN "particleProperties" EXCLUDE

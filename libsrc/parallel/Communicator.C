@@ -7,6 +7,7 @@
 #include <boost/mpi/environment.hpp>
 #include <mpi.h>
 
+#include <chrono>
 #include <functional>
 #include <limits>
 
@@ -14,6 +15,28 @@ namespace gsph
 {
 
 namespace mpi = boost::mpi;
+
+namespace
+{
+
+//- Adds the wall time of its scope to a total.
+class Timer
+{
+public:
+    //- Start timing into total.
+    explicit Timer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+
+    //- Stop and add.
+    ~Timer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+private:
+    //- The total.
+    double& total_;
+    //- Start of the scope.
+    std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace
 
 std::unique_ptr<mpi::environment> Communicator::environment_;
 
@@ -49,62 +72,88 @@ void Communicator::abort(int code)
 
 double Communicator::sum(double value) const
 {
+    if (!comm_) return value;
+    Timer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, std::plus<double>()) : value;
 }
 
 long Communicator::sum(long value) const
 {
+    if (!comm_) return value;
+    Timer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, std::plus<long>()) : value;
 }
 
 void Communicator::sum(std::vector<double>& values) const
 {
     if (!comm_ || values.empty()) return;
+    Timer timer(seconds_);
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, *comm_);
 }
 
 void Communicator::sum(std::vector<long>& values) const
 {
     if (!comm_ || values.empty()) return;
+    Timer timer(seconds_);
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_LONG, MPI_SUM, *comm_);
 }
 
 double Communicator::max(double value) const
 {
+    if (!comm_) return value;
+    Timer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, mpi::maximum<double>()) : value;
 }
 
 long Communicator::max(long value) const
 {
+    if (!comm_) return value;
+    Timer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, mpi::maximum<long>()) : value;
 }
 
 double Communicator::min(double value) const
 {
+    if (!comm_) return value;
+    Timer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, mpi::minimum<double>()) : value;
 }
 
 void Communicator::min(std::vector<double>& values) const
 {
     if (!comm_ || values.empty()) return;
+    Timer timer(seconds_);
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MIN, *comm_);
 }
 
 void Communicator::max(std::vector<double>& values) const
 {
     if (!comm_ || values.empty()) return;
+    Timer timer(seconds_);
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, *comm_);
 }
 
 bool Communicator::any(bool value) const
 {
+    if (!comm_) return value;
+    Timer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, std::logical_or<bool>()) : value;
 }
 
 std::vector<long> Communicator::gather(long value) const
 {
     if (!comm_) return {value};
+    Timer timer(seconds_);
     std::vector<long> values;
+    mpi::all_gather(*comm_, value, values);
+    return values;
+}
+
+std::vector<double> Communicator::gather(double value) const
+{
+    if (!comm_) return {value};
+    Timer timer(seconds_);
+    std::vector<double> values;
     mpi::all_gather(*comm_, value, values);
     return values;
 }
@@ -127,6 +176,7 @@ void Communicator::throwIfAnyFailed(const std::string& reason, const std::string
 std::vector<int> Communicator::exchangeCounts(const std::vector<int>& counts) const
 {
     if (!comm_) return counts;
+    Timer timer(seconds_);
     std::vector<int> received(static_cast<size_t>(size_));
     MPI_Alltoall(counts.data(), 1, MPI_INT, received.data(), 1, MPI_INT, *comm_);
     return received;
@@ -140,6 +190,7 @@ std::vector<double> Communicator::allToAll
 ) const
 {
     if (!comm_) return send;
+    Timer timer(seconds_);
     std::vector<int> sendAt(static_cast<size_t>(size_), 0);
     std::vector<int> receiveAt(static_cast<size_t>(size_), 0);
     int total = 0;
@@ -166,6 +217,7 @@ void Communicator::exchange
 ) const
 {
     if (!comm_ || ranks.empty()) return;
+    Timer timer(seconds_);
     std::vector<MPI_Request> requests(2*ranks.size());
     for (size_t k = 0; k < ranks.size(); ++k)
     {

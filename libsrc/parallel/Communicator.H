@@ -76,6 +76,9 @@ public:
     //- Every rank's value, by rank.
     std::vector<long> gather(long value) const;
 
+    //- Every rank's value, by rank.
+    std::vector<double> gather(double value) const;
+
     //- Collective error check: every rank passes the reason of its failure
     //- (empty if none) and where it happened; if any rank failed, every rank
     //- throws the lowest failing rank's error (a CollectiveError).
@@ -95,6 +98,9 @@ public:
 
     //- Doubles this rank has sent by exchange() so far.
     long doublesExchanged() const { return doublesExchanged_; }
+
+    //- Wall seconds this rank has spent in communication (waits included) so far.
+    double seconds() const { return seconds_; }
 
     //- Broadcast a string from rank root.
     std::string broadcast(const std::string& text, int root) const;
@@ -116,6 +122,8 @@ private:
     int size_ = 1;
     //- Doubles sent by exchange() so far.
     mutable long doublesExchanged_ = 0;
+    //- Seconds spent in communication so far.
+    mutable double seconds_ = 0;
 };
 
 } // namespace gsph

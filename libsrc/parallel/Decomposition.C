@@ -32,10 +32,12 @@ Decomposition Decomposition::build
     const DecompositionMethod& method,
     int parts,
     const std::vector<Vector>& x,
+    const std::vector<double>& weight,
     size_t n,
     const Communicator& comm
 )
 {
+    const auto weightOf = [&](size_t i) { return weight.empty() ? 1.0 : weight[i]; };
     if (parts < 1) throw FatalError("numberOfSubdomains must be at least 1, found " + std::to_string(parts));
     Decomposition result;
     result.parts_ = parts;
@@ -69,12 +71,12 @@ Decomposition Decomposition::build
         // Each region's particle count and bounding box over all ranks.
         std::vector<double> lo(m*dim, huge);
         std::vector<double> hi(m*dim, -huge);
-        std::vector<long> count(m, 0);
+        std::vector<double> count(m, 0);
         for (size_t i = 0; i < n; ++i)
         {
             const int k = slot[where[i]];
             if (k < 0) continue;
-            ++count[k];
+            count[k] += weightOf(i);
             for (int d = 0; d < dim; ++d)
             {
                 lo[k*dim + d] = std::min(lo[k*dim + d], x[i][d]);
@@ -104,25 +106,25 @@ Decomposition Decomposition::build
             below[k] = boxLo[axis[k]];
             above[k] = std::nextafter(boxHi[axis[k]], huge);
             const int lowRanks = cutting[k].ranks/2;
-            target[k] = static_cast<double>(count[k])*lowRanks/cutting[k].ranks;
+            target[k] = count[k]*lowRanks/cutting[k].ranks;
         }
         root = false;
 
         // Weighted medians by bisection: the count below the trial cut, summed over the ranks.
-        std::vector<long> countBelow(m);
+        std::vector<double> countBelow(m);
         for (int iteration = 0; iteration < medianIterations; ++iteration)
         {
-            std::fill(countBelow.begin(), countBelow.end(), 0L);
+            std::fill(countBelow.begin(), countBelow.end(), 0.0);
             for (size_t i = 0; i < n; ++i)
             {
                 const int k = slot[where[i]];
-                if (k >= 0 && x[i][axis[k]] < 0.5*(below[k] + above[k])) ++countBelow[k];
+                if (k >= 0 && x[i][axis[k]] < 0.5*(below[k] + above[k])) countBelow[k] += weightOf(i);
             }
             comm.sum(countBelow);
             for (size_t k = 0; k < m; ++k)
             {
                 const double middle = 0.5*(below[k] + above[k]);
-                if (static_cast<double>(countBelow[k]) < target[k]) below[k] = middle;
+                if (countBelow[k] < target[k]) below[k] = middle;
                 else above[k] = middle;
             }
         }

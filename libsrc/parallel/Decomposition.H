@@ -27,13 +27,15 @@ public:
     Decomposition();
 
     //- Cut the particles at positions x[0..n) (those of this rank; all ranks
-    //- call it together) into parts subdomains of equal particle counts, each
-    //- cut along the axis method chooses.
+    //- call it together) into parts subdomains of equal total weight (each
+    //- particle's weight[i], 1 if weight is empty), each cut along the axis
+    //- method chooses.
     static Decomposition build
     (
         const DecompositionMethod& method,
         int parts,
         const std::vector<Vector>& x,
+        const std::vector<double>& weight,
         size_t n,
         const Communicator& comm
     );

@@ -7,6 +7,9 @@ namespace gsph
 
 std::unique_ptr<DecompositionMethod> DecompositionMethod::create(const Dictionary& dict)
 {
+    std::vector<std::string> keys{"numberOfSubdomains", "method", "maxImbalance", "weights"};
+    for (const auto& method : Selector::names()) keys.push_back(method + "Coeffs");
+    dict.checkKeys(keys);
     const std::string name = dict.getChoice("method", Selector::names());
     const std::string coeffs = name + "Coeffs";
     const Dictionary& sub = dict.isDict(coeffs) ? dict.subDict(coeffs) : Dictionary::empty(dict.fileName());

@@ -24,7 +24,7 @@ public:
 
     virtual ~DecompositionMethod() = default;
 
-    //- Build the method named by 'method' in decomposeParDict.
+    //- Build the method named by 'method' in decomposeParDict (whose keys it checks).
     static std::unique_ptr<DecompositionMethod> create(const Dictionary& decomposeParDict);
 
     //- Name of the method.

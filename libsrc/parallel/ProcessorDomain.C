@@ -13,6 +13,7 @@ namespace gsph
 ProcessorDomain::ProcessorDomain(const Dictionary& dict, Decomposition decomposition)
 :
     method_(DecompositionMethod::create(dict)),
+    weights_(dict),
     decomposition_(std::move(decomposition)),
     maxImbalance_(dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6))
 {
@@ -30,27 +31,31 @@ ProcessorDomain::ProcessorDomain(const Dictionary& dict, Decomposition decomposi
     }
 }
 
-double ProcessorDomain::imbalanceOf(const std::vector<long>& counts)
+double ProcessorDomain::imbalanceOf(const std::vector<double>& loads)
 {
-    long total = 0;
-    long largest = 0;
-    for (const long c : counts)
+    double total = 0;
+    double largest = 0;
+    for (const double c : loads)
     {
         total += c;
         largest = std::max(largest, c);
     }
-    return total > 0 ? static_cast<double>(largest)*static_cast<double>(counts.size())/static_cast<double>(total) : 1;
+    return total > 0 ? largest*static_cast<double>(loads.size())/total : 1;
 }
 
 void ProcessorDomain::distribute(ParticleSet& particles)
 {
     const Communicator& comm = Communicator::world();
-    imbalance_ = imbalanceOf(comm.gather(static_cast<long>(particles.nReal())));
+    imbalance_ = imbalanceOf(comm.gather(weights_.total(particles.type, particles.nReal())));
     if (maxImbalance_ > 1 && imbalance_ > maxImbalance_)
     {
-        decomposition_ = Decomposition::build(*method_, comm.size(), particles.position, particles.nReal(), comm);
+        decomposition_ = Decomposition::build
+        (
+            *method_, comm.size(), particles.position, weights_.of(particles.type, particles.nReal()),
+            particles.nReal(), comm
+        );
         migrated_ += migrate(particles, decomposition_);
-        imbalanceAfter_ = imbalanceOf(comm.gather(static_cast<long>(particles.nReal())));
+        imbalanceAfter_ = imbalanceOf(comm.gather(weights_.total(particles.type, particles.nReal())));
         ++rebalances_;
         return;
     }

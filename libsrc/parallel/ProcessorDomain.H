@@ -7,6 +7,7 @@
 
 #include "parallel/Decomposition.H"
 #include "parallel/DecompositionMethod.H"
+#include "parallel/ParticleWeights.H"
 
 #include <memory>
 
@@ -30,7 +31,7 @@ public:
     //- particle to the rank owning its position (collective).
     void distribute(ParticleSet& particles);
 
-    //- Largest rank's particle count over the mean, at the last distribute (before any rebalance).
+    //- Largest rank's load (ParticleWeights) over the mean, at the last distribute (before any rebalance).
     double imbalance() const { return imbalance_; }
 
     //- The imbalance right after the last rebalance (0 if none yet).
@@ -42,8 +43,8 @@ public:
     //- Particles sent to other ranks so far.
     long migrated() const { return migrated_; }
 
-    //- Imbalance (largest count over the mean) of the per-rank counts.
-    static double imbalanceOf(const std::vector<long>& counts);
+    //- Imbalance (largest over the mean) of the per-rank loads.
+    static double imbalanceOf(const std::vector<double>& loads);
 
     //- Send every real particle to the rank decomposition gives it (collective).
     static long migrate(ParticleSet& particles, const Decomposition& decomposition);
@@ -51,6 +52,8 @@ public:
 private:
     //- The method that recuts on a rebalance.
     std::unique_ptr<DecompositionMethod> method_;
+    //- The particles' weights.
+    ParticleWeights weights_;
     //- The cuts.
     Decomposition decomposition_;
     //- Imbalance beyond which the cuts are rebuilt (<= 1: never).

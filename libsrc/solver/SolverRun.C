@@ -227,6 +227,15 @@ void SolverRun::logSummary() const
                   << comm.sum(fraction)/comm.size() << ", largest " << comm.max(fraction)
                   << "; sent per step per rank mean " << comm.sum(perStep)/comm.size()*8/1024
                   << " KiB, largest " << comm.max(perStep)*8/1024 << " KiB\n";
+        // Computing: the profiled parts less the time spent communicating (waits included).
+        const double communicating = comm.seconds();
+        const std::vector<double> computing = comm.gather(parts - communicating);
+        const std::vector<double> waiting = comm.gather(communicating);
+        std::cout << "    seconds per rank     : computing";
+        for (const double c : computing) std::cout << " " << std::setprecision(3) << c;
+        std::cout << ", communicating";
+        for (const double w : waiting) std::cout << " " << w;
+        std::cout << std::setprecision(6) << "\n";
     }
 }
 

@@ -114,7 +114,7 @@ def main():
             if label == "np2-rcb":
                 set_entry(case, CONTROL, "writeVtk", "yes")
             out = run("decomposePar", case)
-            imbalance = float(re.search(r"Imbalance \(largest over mean\) ([0-9.]+)", out).group(1))
+            imbalance = float(re.search(r"Imbalance \(largest load over mean\) ([0-9.]+)", out).group(1))
             log = run_parallel(ranks, "granularSPHFoam", case, "-parallel", threads=threads)
             check(log.count("Summary") == 1, "%s: one log (the master's)" % label)
             check(times(os.path.join(case, "processor0"))[-1] == END, "%s: reached endTime" % label)

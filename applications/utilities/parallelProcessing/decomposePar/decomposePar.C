@@ -8,8 +8,9 @@
 //     numberOfSubdomains  4;
 //     method              recursiveBisection;   // or slabs
 //     slabsCoeffs         { axis longest; }      // x, y, z or longest
-//     maxImbalance        1.2;                   // recut when the largest rank holds
+//     maxImbalance        1.2;                   // recut when the largest rank's load is
 //                                                // more than 1.2 times the mean (0: never)
+//     weights { material 4; boundary 1; }        // the load of a particle, by kind
 
 #include "core/Application.H"
 #include "core/FatalError.H"
@@ -19,6 +20,7 @@
 #include "parallel/Communicator.H"
 #include "parallel/Decomposition.H"
 #include "parallel/DecompositionMethod.H"
+#include "parallel/ParticleWeights.H"
 #include "parallel/ProcessorDomain.H"
 #include "timeControl/TimeControl.H"
 
@@ -76,11 +78,9 @@ int main(int argc, char** argv)
         {
             const fs::path caseDir = app.caseDir();
             const Dictionary dict = Dictionary::readFile(caseDir/"system/decomposeParDict");
-            std::vector<std::string> keys{"numberOfSubdomains", "method", "maxImbalance"};
-            for (const auto& name : DecompositionMethod::Selector::names()) keys.push_back(name + "Coeffs");
-            dict.checkKeys(keys);
             const int parts = dict.getBounded<int>("numberOfSubdomains", 1, 1 << 24);
             const auto method = DecompositionMethod::create(dict);
+            const ParticleWeights weights(dict);
             dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6);
             const TimeControl control(Dictionary::readFile(caseDir/"system/controlDict"));
 
@@ -109,13 +109,21 @@ int main(int argc, char** argv)
             }
             const std::vector<Vector>& x = found->second;
             const size_t n = whole.fields.size();
-            const Decomposition decomposition = Decomposition::build(*method, parts, x, n, Communicator::world());
+            const auto types = whole.fields.labels.find("type");
+            if (types == whole.fields.labels.end())
+            {
+                throw FatalError("missing particle field 'type'", FatalError::inDirectory(caseDir/timeName));
+            }
+            const std::vector<double> weight = weights.of(types->second, n);
+            const Decomposition decomposition = Decomposition::build(*method, parts, x, weight, n, Communicator::world());
             std::vector<int> owner(n);
             std::vector<long> counts(static_cast<size_t>(parts), 0);
+            std::vector<double> loads(static_cast<size_t>(parts), 0);
             for (size_t i = 0; i < n; ++i)
             {
                 owner[i] = decomposition.owner(x[i]);
                 ++counts[owner[i]];
+                loads[owner[i]] += weight[i];
             }
             std::cout << "Decomposing time " << timeName << ": " << n << " particles into " << parts
                       << " subdomains by " << method->name() << "\n";
@@ -132,10 +140,10 @@ int main(int argc, char** argv)
                 const fs::path root = caseDir/("processor" + std::to_string(r));
                 fs::create_directories(root);
                 sub.write(root, control.format(), control.precision());
-                std::cout << "    processor" << r << " : " << counts[r] << " particles\n";
+                std::cout << "    processor" << r << " : " << counts[r] << " particles, load " << loads[r] << "\n";
             }
-            std::cout << "Imbalance (largest over mean) " << std::setprecision(4)
-                      << ProcessorDomain::imbalanceOf(counts) << "\n\nEnd\n";
+            std::cout << "Imbalance (largest load over mean) " << std::setprecision(4)
+                      << ProcessorDomain::imbalanceOf(loads) << "\n\nEnd\n";
             return 0;
         }
     );

@@ -1,0 +1,32 @@
+#include "parallel/ParticleWeights.H"
+
+#include "io/Dictionary.H"
+#include "particles/ParticleType.H"
+
+namespace gsph
+{
+
+ParticleWeights::ParticleWeights(const Dictionary& dict)
+{
+    if (!dict.found("weights")) return;
+    const Dictionary& weights = dict.subDict("weights");
+    weights.checkKeys({"material", "boundary"});
+    material_ = weights.getOrDefaultBounded<double>("material", material_, 1e-6, 1e6);
+    boundary_ = weights.getOrDefaultBounded<double>("boundary", boundary_, 1e-6, 1e6);
+}
+
+std::vector<double> ParticleWeights::of(const std::vector<int>& type, size_t n) const
+{
+    std::vector<double> weight(n);
+    for (size_t i = 0; i < n; ++i) weight[i] = type[i] == material ? material_ : boundary_;
+    return weight;
+}
+
+double ParticleWeights::total(const std::vector<int>& type, size_t n) const
+{
+    double sum = 0;
+    for (size_t i = 0; i < n; ++i) sum += type[i] == material ? material_ : boundary_;
+    return sum;
+}
+
+} // namespace gsph
