@@ -52,6 +52,7 @@ def main():
     # 1. cmake --install
     sh("cmake --install '%s' --prefix '%s'" % (BUILD, prefix))
     for path in ("bin/granularSPHFoam", "bin/particleGen", "bin/surfaceSample", "bin/rsmCompare",
+                 "bin/decomposePar", "bin/reconstructPar", "bin/3d/decomposePar", "bin/3d/reconstructPar",
                  "bin/3d/granularSPHFoam", "bin/3d/particleGen", "bin/3d/surfaceSample", "bin/3d/rsmCompare",
                  "lib/libgranularSPH.so", "lib/libgranularSPH3D.so", "lib/cmake/granularSPH/granularSPHConfig.cmake",
                  "lib/cmake/granularSPH/granularSPHTargets.cmake", "include/granularSPH/sph/SphSystem.H",
@@ -108,7 +109,8 @@ def main():
         check(path in contents, "the package holds %s" % path)
     depends = sh("dpkg-deb -f '%s' Depends" % deb).strip()
     print("Depends: " + depends)
-    for dep in ("libstdc++6", "libgomp1", "libboost-program-options", "gnuplot", "python3", "libeigen3-dev"):
+    for dep in ("libstdc++6", "libgomp1", "libboost-program-options", "gnuplot", "python3", "libeigen3-dev",
+                "libboost-mpi", "openmpi-bin"):
         check(dep in depends, "the package depends on %s" % dep)
     root = os.path.join(top, "root")
     sh("dpkg-deb -x '%s' '%s'" % (deb, root))
@@ -124,6 +126,19 @@ def main():
              env=clean_env())
     check(out.count("Dimension : 3") == 2 and "End" in out,
           "the installed particleGen and granularSPHFoam run their 3D build on a 3D case")
+
+    # 6. the same case decomposed, run on two ranks with runParallel and reconstructed
+    with open(os.path.join(case3d, "system", "decomposeParDict"), "w") as f:
+        f.write("numberOfSubdomains 2;\nmethod recursiveBisection;\n")
+    set_entry(case3d, "system/controlDict", "endTime", "0.01")
+    env = dict(clean_env(), OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               GSPH_MPIRUN_ARGS="--oversubscribe --bind-to none")
+    out = sh(". '%s' && . \"$GSPH_PROJECT_DIR/bin/RunFunctions\" && decomposePar -time 0.005 && "
+             "runParallel granularSPHFoam && reconstructPar -latestTime && cat log.granularSPHFoam"
+             % bashrc, cwd=case3d, env=env)
+    check("nProcs : 2" in out and "Dimension : 3" in out and out.rstrip().endswith("End"),
+          "runParallel runs the installed 3D solver on two ranks")
+    check(os.path.isfile(os.path.join(case3d, "0.01", "position")), "reconstructPar merged the decomposed run's last time")
     shutil.rmtree(top, ignore_errors=True)
 
 
