@@ -1,6 +1,7 @@
 #include "boundaries/BoundaryConditions.H"
 
 #include "io/Dictionary.H"
+#include "parallel/Communicator.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 
@@ -87,6 +88,10 @@ void BoundaryConditions::readSymmetryPlanes(const Dictionary& planes, const Part
             if (initial.position[i][d] > plane) ++above;
             else if (initial.position[i][d] < plane) ++below;
         }
+        // Over every rank of a decomposed run.
+        const Communicator& comm = Communicator::world();
+        above = static_cast<size_t>(comm.sum(static_cast<long>(above)));
+        below = static_cast<size_t>(comm.sum(static_cast<long>(below)));
         if (above == 0 && below == 0)
         {
             throw FatalError("every particle lies on the symmetry plane " + axes[d] + " = " + std::to_string(plane),
@@ -121,6 +126,25 @@ void BoundaryConditions::defaultDomain(const ParticleSet& initial)
             wallLo = wallLo.cwiseMin(initial.position[i]);
             wallHi = wallHi.cwiseMax(initial.position[i]);
         }
+    }
+    // The whole domain's bounds in a decomposed run: each rank holds a part of it.
+    std::vector<double> lows(2*dim), highs(2*dim);
+    for (int d = 0; d < dim; ++d)
+    {
+        lows[d] = lo[d];
+        lows[dim + d] = wallLo[d];
+        highs[d] = hi[d];
+        highs[dim + d] = wallHi[d];
+    }
+    const Communicator& comm = Communicator::world();
+    comm.min(lows);
+    comm.max(highs);
+    for (int d = 0; d < dim; ++d)
+    {
+        lo[d] = lows[d];
+        wallLo[d] = lows[dim + d];
+        hi[d] = highs[d];
+        wallHi[d] = highs[dim + d];
     }
     const Vector size = (hi - lo).cwiseMax(Vector::Constant(1e-3));
     domainMin_ = lo - 0.5*size;

@@ -48,7 +48,8 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
 SphCase SphCase::read(const std::filesystem::path& caseDir)
 {
     const TimeControl control(readDict(caseDir, "system/controlDict"));
-    return readAt(caseDir, caseDir, startDirectory(caseDir, control));
+    const std::string startName = startDirectory(caseDir, control);
+    return readAt(caseDir, caseDir, startName, TimeDirectory::read(caseDir/startName));
 }
 
 SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
@@ -102,10 +103,24 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
         startName.empty() ? "no time directory for time " + std::to_string(wanted) + " (the other ranks have it)" : "",
         FatalError::inDirectory(root)
     );
+    // This rank's own files first: an error in them must not leave the others
+    // waiting in a reduction of the case's setup.
+    TimeDirectory start;
+    try
+    {
+        start = TimeDirectory::read(root/startName);
+        ParticleSet::fromFields(start.fields, "time directory '" + (root/startName).string() + "'");
+    }
+    catch (const FatalError& e)
+    {
+        reason = e.reason();
+        where = e.where();
+    }
+    comm.throwIfAnyFailed(reason, where);
     SphCase c;
     try
     {
-        c = readAt(caseDir, root, startName);
+        c = readAt(caseDir, root, startName, std::move(start));
         const auto cuts = c.start.uniform.find("decomposition");
         const std::filesystem::path cutsFile = root/startName/"uniform"/"decomposition";
         if (cuts == c.start.uniform.end())
@@ -128,7 +143,8 @@ SphCase SphCase::readAt
 (
     const std::filesystem::path& caseDir,
     const std::filesystem::path& timeRoot,
-    const std::string& startName
+    const std::string& startName,
+    TimeDirectory start
 )
 {
     SphCase c;
@@ -182,7 +198,7 @@ SphCase SphCase::readAt
 
     c.startName = startName;
     const std::filesystem::path startDir = timeRoot/c.startName;
-    c.start = TimeDirectory::read(startDir);
+    c.start = std::move(start);
     ParticleSet particles = ParticleSet::fromFields(c.start.fields, "time directory '" + startDir.string() + "'");
 
     const std::filesystem::path boundaryFile = caseDir/"constant/boundaryProperties";

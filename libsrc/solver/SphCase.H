@@ -46,12 +46,14 @@ struct SphCase
     static SphCase readDecomposed(const std::filesystem::path& caseDir);
 
 private:
-    //- Read the case with its time directories under timeRoot, starting from startName.
+    //- Read the case with its time directories under timeRoot, starting from
+    //- startName, whose contents are start.
     static SphCase readAt
     (
         const std::filesystem::path& caseDir,
         const std::filesystem::path& timeRoot,
-        const std::string& startName
+        const std::string& startName,
+        TimeDirectory start
     );
 };
 

@@ -18,6 +18,8 @@ same case:
   rebuilt differ by per cent), so the first 250 steps carry the tight check;
 - rebalancing (maxImbalance below the decomposition's own imbalance) recuts and
   migrates, and still gives the serial state within the same bound;
+- the symmetric column (mirror copies) and the Poiseuille flow (periodic copies)
+  on 3 ranks: the serial state within the same bound;
 - a decomposed run resumed from its written time writes what the uninterrupted one
   wrote, bit for bit, on every processor;
 - bad input stops every rank with one clear message and a non-zero exit: no
@@ -46,6 +48,13 @@ def decompose_dict(case, ranks, method, extra=""):
         f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
                 "    object decomposeParDict;\n}\n\nnumberOfSubdomains %d;\nmethod %s;\n%s\n"
                 % (ranks, method, extra))
+
+
+def log_sums(out):
+    """The last written time's leaked particles, material particles and material mass from a log."""
+    leaked, mass = re.findall(r"Leaked particles = (\d+)  material mass = ([0-9.eE+-]+)", out)[-1]
+    material = re.findall(r"moving particles = \d+ of (\d+)", out)[-1]
+    return int(leaked), int(material), float(mass)
 
 
 def by_id(fields):
@@ -85,6 +94,7 @@ def main():
         run("particleGen", base)
         serial = copy_case(base, top, "serial")
         out = run("granularSPHFoam", serial)
+        serial_sums = log_sums(out)
         check(times(serial)[-1] == END, "the serial run reached endTime")
         steps = int(re.search(r"steps\s*:\s*(\d+)", out).group(1))
         h = float(re.search(r"h = ([0-9.eE+-]+) m", out).group(1))
@@ -117,6 +127,10 @@ def main():
             imbalance = float(re.search(r"Imbalance \(largest load over mean\) ([0-9.]+)", out).group(1))
             log = run_parallel(ranks, "granularSPHFoam", case, "-parallel", threads=threads)
             check(log.count("Summary") == 1, "%s: one log (the master's)" % label)
+            sums = log_sums(log)
+            check(sums[:2] == serial_sums[:2] and abs(sums[2] - serial_sums[2]) <= 1e-12 * serial_sums[2],
+                  "%s: the log's sums over the ranks are the serial run's (leaked, material count, mass: %s, %s)"
+                  % (label, sums, serial_sums))
             check(times(os.path.join(case, "processor0"))[-1] == END, "%s: reached endTime" % label)
             run("reconstructPar", case)
             s = scaled(differences(reference, read_time(case, END)), reference, h, rho0)
@@ -139,6 +153,36 @@ def main():
             if "rebalance" in label:
                 rebalances = int(re.search(r"rebalances (\d+)", summary).group(1))
                 check(rebalances >= 1, "%s: the run rebalanced (%d times)" % (label, rebalances))
+
+        # Copies of every kind across a processor boundary: the symmetric column's mirror
+        # images (half a column against a symmetry plane, cut across x and y) and the
+        # Poiseuille flow's periodic images (slabs along its periodic x).
+        for tutorial, spacing, end, method in (
+                ("granularDamBreak/symmetricColumn", "0.008", "0.02", "recursiveBisection"),
+                ("verification/poiseuille", None, "0.05", "slabs;\nslabsCoeffs { axis x; }")):
+            name = os.path.basename(tutorial)
+            with case_folder(tutorial, name) as kind:
+                if spacing:
+                    set_entry(kind, "system/particleGenDict", "spacing", spacing)
+                set_entry(kind, CONTROL, "endTime", end)
+                set_entry(kind, CONTROL, "writeInterval", end)
+                set_entry(kind, CONTROL, "writeVtk", "no")
+                set_entry(kind, CONTROL, "writeFormat", "binary")
+                run("particleGen", kind)
+                parallel = copy_case(kind, os.path.dirname(kind), "np3")
+                run("granularSPHFoam", kind)
+                decompose_dict(parallel, 3, method)
+                run("decomposePar", parallel)
+                log = run_parallel(3, "granularSPHFoam", parallel, "-parallel")
+                run("reconstructPar", parallel)
+                final = times(kind)[-1]
+                h = float(re.search(r"h = ([0-9.eE+-]+) m", log).group(1))
+                expected = read_time(kind, final)
+                s = scaled(differences(expected, read_time(parallel, final)), expected, h, 1000.0)
+                copies = re.search(r"copies per real particle mean ([0-9.eE+-]+)", log).group(1)
+                print("%s on 3 ranks (%s): scaled differences %s, halo copies per particle %s"
+                      % (name, method.split(";")[0], s, copies))
+                check(all(v <= BOUND for v in s.values()), "%s, 3 ranks: the serial state within %g" % (name, BOUND))
 
         # The deposit: serial and 2 ranks to 1.5 s (about 18 000 steps, the collapse over),
         # runout and height within 1e-6 relative.
