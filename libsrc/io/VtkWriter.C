@@ -357,40 +357,39 @@ void VtkWriter::readPvd()
 
 void VtkWriter::writePvd() const
 {
-    std::ostringstream xml;
-    xml.imbue(std::locale::classic());
-    xml << "<?xml version=\"1.0\"?>\n"
-        << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"" << byteOrder() << "\">\n"
-        << "  <Collection>\n";
-    for (const auto& [time, file] : entries_)
-    {
-        xml << "    <DataSet timestep=\"" << exactText(time) << "\" group=\"\" part=\"0\" file=\""
-            << xmlEscaped(file) << "\"/>\n";
-    }
-    xml << "  </Collection>\n"
-        << "</VTKFile>\n";
-    AtomicDirectory::writeFileAtomic(pvdPath(), xml.str());
+    std::vector<std::pair<int, std::string>> parts;
+    for (const auto& [time, file] : entries_) parts.emplace_back(0, file);
+    AtomicDirectory::writeFileAtomic(pvdPath(), collection(parts));
 }
 
 void VtkWriter::writeDecomposedPvd(const std::filesystem::path& file, int ranks) const
 {
+    std::vector<std::pair<int, std::string>> parts;
+    for (const auto& [time, name] : entries_)
+    {
+        for (int r = 0; r < ranks; ++r) parts.emplace_back(r, "../processor" + std::to_string(r) + "/VTK/" + name);
+    }
+    std::filesystem::create_directories(file.parent_path());
+    AtomicDirectory::writeFileAtomic(file, collection(parts));
+}
+
+std::string VtkWriter::collection(const std::vector<std::pair<int, std::string>>& parts) const
+{
+    // parts holds each entry's parts in entry order, as many for each entry.
+    const size_t perEntry = entries_.empty() ? 1 : parts.size()/entries_.size();
     std::ostringstream xml;
     xml.imbue(std::locale::classic());
     xml << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"" << byteOrder() << "\">\n"
         << "  <Collection>\n";
-    for (const auto& [time, name] : entries_)
+    for (size_t k = 0; k < parts.size(); ++k)
     {
-        for (int r = 0; r < ranks; ++r)
-        {
-            xml << "    <DataSet timestep=\"" << exactText(time) << "\" group=\"\" part=\"" << r << "\" file=\""
-                << xmlEscaped("../processor" + std::to_string(r) + "/VTK/" + name) << "\"/>\n";
-        }
+        xml << "    <DataSet timestep=\"" << exactText(entries_[k/perEntry].first) << "\" group=\"\" part=\""
+            << parts[k].first << "\" file=\"" << xmlEscaped(parts[k].second) << "\"/>\n";
     }
     xml << "  </Collection>\n"
         << "</VTKFile>\n";
-    std::filesystem::create_directories(file.parent_path());
-    AtomicDirectory::writeFileAtomic(file, xml.str());
+    return xml.str();
 }
 
 long VtkWriter::fileIndex(const std::string& fileName) const

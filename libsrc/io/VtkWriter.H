@@ -43,6 +43,9 @@ private:
     //- Rewrite the collection file from the entries.
     void writePvd() const;
 
+    //- The collection's XML: each entry's parts (part number, file), as many for each entry, in entry order.
+    std::string collection(const std::vector<std::pair<int, std::string>>& parts) const;
+
     //- Index of a file name `<base>_<index>.vtp`, -1 for any other name.
     long fileIndex(const std::string& fileName) const;
 

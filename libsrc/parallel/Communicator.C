@@ -36,6 +36,14 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
+//- Reduce values element-wise in place with op over the ranks of comm, timed into seconds.
+void allReduce(const mpi::communicator& comm, std::vector<double>& values, MPI_Op op, double& seconds)
+{
+    if (values.empty()) return;
+    Timer timer(seconds);
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, op, comm);
+}
+
 } // namespace
 
 std::unique_ptr<mpi::environment> Communicator::environment_;
@@ -86,16 +94,7 @@ long Communicator::sum(long value) const
 
 void Communicator::sum(std::vector<double>& values) const
 {
-    if (!comm_ || values.empty()) return;
-    Timer timer(seconds_);
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, *comm_);
-}
-
-void Communicator::sum(std::vector<long>& values) const
-{
-    if (!comm_ || values.empty()) return;
-    Timer timer(seconds_);
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_LONG, MPI_SUM, *comm_);
+    if (comm_) allReduce(*comm_, values, MPI_SUM, seconds_);
 }
 
 double Communicator::max(double value) const
@@ -121,16 +120,12 @@ double Communicator::min(double value) const
 
 void Communicator::min(std::vector<double>& values) const
 {
-    if (!comm_ || values.empty()) return;
-    Timer timer(seconds_);
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MIN, *comm_);
+    if (comm_) allReduce(*comm_, values, MPI_MIN, seconds_);
 }
 
 void Communicator::max(std::vector<double>& values) const
 {
-    if (!comm_ || values.empty()) return;
-    Timer timer(seconds_);
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_MAX, *comm_);
+    if (comm_) allReduce(*comm_, values, MPI_MAX, seconds_);
 }
 
 bool Communicator::any(bool value) const
@@ -138,15 +133,6 @@ bool Communicator::any(bool value) const
     if (!comm_) return value;
     Timer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, std::logical_or<bool>()) : value;
-}
-
-std::vector<long> Communicator::gather(long value) const
-{
-    if (!comm_) return {value};
-    Timer timer(seconds_);
-    std::vector<long> values;
-    mpi::all_gather(*comm_, value, values);
-    return values;
 }
 
 std::vector<double> Communicator::gather(double value) const
@@ -245,11 +231,6 @@ std::string Communicator::broadcast(const std::string& text, int root) const
     std::string value = text;
     mpi::broadcast(*comm_, value, root);
     return value;
-}
-
-void Communicator::barrier() const
-{
-    if (comm_) comm_->barrier();
 }
 
 } // namespace gsph

@@ -52,9 +52,6 @@ public:
     //- Element-wise sum over the ranks, in place.
     void sum(std::vector<double>& values) const;
 
-    //- Element-wise sum over the ranks, in place.
-    void sum(std::vector<long>& values) const;
-
     //- Largest over the ranks.
     double max(double value) const;
 
@@ -72,9 +69,6 @@ public:
 
     //- True if any rank passes true.
     bool any(bool value) const;
-
-    //- Every rank's value, by rank.
-    std::vector<long> gather(long value) const;
 
     //- Every rank's value, by rank.
     std::vector<double> gather(double value) const;
@@ -104,9 +98,6 @@ public:
 
     //- Broadcast a string from rank root.
     std::string broadcast(const std::string& text, int root) const;
-
-    //- Wait for every rank.
-    void barrier() const;
 
 private:
     //- Serial.

@@ -49,7 +49,7 @@ SphCase SphCase::read(const std::filesystem::path& caseDir)
 {
     const TimeControl control(readDict(caseDir, "system/controlDict"));
     const std::string startName = startDirectory(caseDir, control);
-    return readAt(caseDir, caseDir, startName, TimeDirectory::read(caseDir/startName));
+    return readAt(caseDir, caseDir, startName, std::nullopt);
 }
 
 SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
@@ -144,7 +144,7 @@ SphCase SphCase::readAt
     const std::filesystem::path& caseDir,
     const std::filesystem::path& timeRoot,
     const std::string& startName,
-    TimeDirectory start
+    std::optional<TimeDirectory> start
 )
 {
     SphCase c;
@@ -198,7 +198,7 @@ SphCase SphCase::readAt
 
     c.startName = startName;
     const std::filesystem::path startDir = timeRoot/c.startName;
-    c.start = std::move(start);
+    c.start = start ? std::move(*start) : TimeDirectory::read(startDir);
     ParticleSet particles = ParticleSet::fromFields(c.start.fields, "time directory '" + startDir.string() + "'");
 
     const std::filesystem::path boundaryFile = caseDir/"constant/boundaryProperties";

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 namespace gsph
 {
@@ -47,13 +48,14 @@ struct SphCase
 
 private:
     //- Read the case with its time directories under timeRoot, starting from
-    //- startName, whose contents are start.
+    //- startName, whose contents are start if given (read here, after the
+    //- dictionaries, if not).
     static SphCase readAt
     (
         const std::filesystem::path& caseDir,
         const std::filesystem::path& timeRoot,
         const std::string& startName,
-        TimeDirectory start
+        std::optional<TimeDirectory> start
     );
 };
 

@@ -23,7 +23,8 @@ same case:
 - a decomposed run resumed from its written time writes what the uninterrupted one
   wrote, bit for bit, on every processor;
 - bad input stops every rank with one clear message and a non-zero exit: no
-  processor directories, a rank count that differs from the decomposition, an
+  processor directories, a rank count that differs from the decomposition, a
+  bad value in one rank's own files (that rank's message, once), an
   unknown method (the valid names listed), decomposePar over an existing decomposition."""
 
 import os
@@ -239,6 +240,20 @@ def main():
         out = run_parallel(3, "granularSPHFoam", bare, "-parallel", expect=None)
         check("mpirun -np 2" in out and "numberOfSubdomains" in out and out.count("FATAL ERROR") == 1,
               "3 ranks on 2 subdomains: one error naming the key and the rank count\n" + out[-600:])
+        # A defect in one rank's own files: that rank's message, once, from every rank.
+        set_entry(bare, CONTROL, "writeFormat", "ascii")
+        run("decomposePar", bare, "-force")
+        density = os.path.join(bare, "processor1", "0", "density")
+        with open(density) as f:
+            text = f.read()
+        start = text.index("(", text.index("}")) + 1
+        first = re.search(r"\S+", text[start:])
+        with open(density, "w") as f:
+            f.write(text[:start + first.start()] + "-1" + text[start + first.end():])
+        out = run_parallel(2, "granularSPHFoam", bare, "-parallel", expect=None)
+        check("processor 1" in out and "non-positive density" in out and "processor1" in out
+              and out.count("FATAL ERROR") == 1,
+              "a bad density on processor 1 only: its message, once, naming its time directory\n" + out[-800:])
         decompose_dict(bare, 2, "metis")
         out = run("decomposePar", bare, "-force", expect=1)
         check("decomposeParDict" in out and "recursiveBisection" in out and "slabs" in out,
