@@ -22,6 +22,8 @@ same case:
   on 3 ranks: the serial state within the same bound;
 - a decomposed run resumed from its written time writes what the uninterrupted one
   wrote, bit for bit, on every processor;
+- SIGTERM to mpirun stops both ranks cleanly at the same step, each writing it
+  (mpirun's own exit status is then 1, Open MPI's choice);
 - bad input stops every rank with one clear message and a non-zero exit: no
   processor directories, a rank count that differs from the decomposition, a
   bad value in one rank's own files (that rank's message, once), an
@@ -30,11 +32,13 @@ same case:
 import os
 import re
 import shutil
+import signal
+import subprocess
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import (case_folder, check, copy_case, read_time, run, run_parallel,  # noqa: E402
+from gsphcase import (BIN, case_folder, check, copy_case, read_time, run, run_parallel,  # noqa: E402
                       same_time_directory, set_entry, times)
 
 TUTORIAL = "granularDamBreak/a3.2"
@@ -151,6 +155,18 @@ def main():
                       "case.pvd lists %d parts for %d times on %d ranks" % (len(entries), len(written), ranks))
                 check(all(os.path.isfile(os.path.join(case, "VTK", e[2])) for e in entries),
                       "every part case.pvd lists exists")
+                # Read back with VTK: the parts of the last time hold every particle once.
+                reader = os.path.join(os.environ.get("GSPH_ROOT", ""), "tests", "unit", "readVtk.py")
+                proc = subprocess.run(["/usr/bin/python3" if os.path.exists("/usr/bin/python3") else sys.executable, reader, pvd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+                listing = proc.stdout.decode(errors="replace")
+                if proc.returncode == 3:
+                    print("VTK read-back skipped: " + listing.strip())
+                else:
+                    last = entries[-1][0]
+                    points = [int(n) for t, n in re.findall(r"dataset \d+ time (\S+) file \S+ points (\d+)", listing)
+                              if float(t) == float(last)]
+                    check(len(points) == ranks and sum(points) == len(reference["id"]),
+                          "VTK reads the last time's %d parts: %s points, %d particles" % (ranks, points, len(reference["id"])))
             if "rebalance" in label:
                 rebalances = int(re.search(r"rebalances (\d+)", summary).group(1))
                 check(rebalances >= 1, "%s: the run rebalanced (%d times)" % (label, rebalances))
@@ -226,6 +242,27 @@ def main():
             same_time_directory(os.path.join(whole, "processor%d" % r, END),
                                 os.path.join(resumed, "processor%d" % r, END),
                                 "processor%d resumed vs uninterrupted" % r)
+
+        # A signal to mpirun: every rank stops at the same step and writes that time.
+        signalled = copy_case(base, top, "signalled")
+        decompose_dict(signalled, 2, "recursiveBisection")
+        run("decomposePar", signalled)
+        set_entry(signalled, CONTROL, "endTime", "100")
+        env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+        proc = subprocess.Popen(["mpirun", "-np", "2", "--oversubscribe", "--bind-to", "none",
+                                 os.path.join(BIN, "granularSPHFoam"), "-case", signalled, "-parallel"],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env)
+        deadline = time.time() + 120
+        while time.time() < deadline and len(times(os.path.join(signalled, "processor1"))) < 3:
+            time.sleep(0.2)
+        proc.send_signal(signal.SIGTERM)
+        out = proc.communicate(timeout=120)[0].decode(errors="replace")
+        last = [times(os.path.join(signalled, "processor%d" % r))[-1] for r in (0, 1)]
+        # (mpirun itself exits 1 once it has been signalled, whatever the ranks returned.)
+        check("stopped by signal 15" in out and out.rstrip().endswith("End"),
+              "SIGTERM to mpirun: every rank stops cleanly (mpirun exit %s)\n%s" % (proc.returncode, out[-600:]))
+        check(last[0] == last[1] and float(last[0]) < 100, "both ranks wrote the time they stopped at (%s)" % last)
+        print("signalled: both ranks stopped at %s" % last[0])
 
         # Bad input: one message, non-zero exit, on every rank.
         bare = copy_case(base, top, "bare")
