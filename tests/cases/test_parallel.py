@@ -38,8 +38,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import (BIN, case_folder, check, copy_case, read_time, run, run_parallel,  # noqa: E402
-                      same_time_directory, set_entry, times)
+from gsphcase import (BIN, case_folder, check, copy_case, files_of, read_time, run,  # noqa: E402
+                      run_parallel, same_time_directory, set_entry, times)
 
 TUTORIAL = "granularDamBreak/a3.2"
 CONTROL = "system/controlDict"
@@ -138,6 +138,13 @@ def main():
                   % (label, sums, serial_sums))
             check(times(os.path.join(case, "processor0"))[-1] == END, "%s: reached endTime" % label)
             run("reconstructPar", case)
+            # Every field (the time scheme's history and the stress included) and the run state.
+            check(files_of(os.path.join(case, END)) == files_of(os.path.join(serial, END)),
+                  "%s: reconstructPar wrote the serial run's files" % label)
+            with open(os.path.join(case, END, "uniform", "time")) as f, \
+                    open(os.path.join(serial, END, "uniform", "time")) as g:
+                keys = lambda text: sorted(re.findall(r"^(\w+)\s", text, re.MULTILINE))
+                check(keys(f.read()) == keys(g.read()), "%s: the same run state (uniform/time)" % label)
             s = scaled(differences(reference, read_time(case, END)), reference, h, rho0)
             summary = re.search(r"ranks\s*:.*", log).group(0)
             halo = re.search(r"processor halo\s*:.*", log).group(0)
