@@ -76,4 +76,33 @@ std::vector<std::pair<scalar, std::string>> listTimes(const std::filesystem::pat
     return times;
 }
 
+bool sameTime(scalar a, scalar b)
+{
+    return std::abs(a - b) <= 1e-9*std::max({scalar(1), std::abs(a), std::abs(b)});
+}
+
+std::string findTime(const std::vector<std::pair<scalar, std::string>>& times, scalar t)
+{
+    for (const auto& [time, name] : times)
+    {
+        if (sameTime(time, t)) return name;
+    }
+    return "";
+}
+
+std::filesystem::path processorDirectory(const std::filesystem::path& caseDir, int rank)
+{
+    return caseDir/("processor" + std::to_string(rank));
+}
+
+std::vector<std::filesystem::path> processorDirectories(const std::filesystem::path& caseDir)
+{
+    std::vector<std::filesystem::path> found;
+    while (std::filesystem::is_directory(processorDirectory(caseDir, static_cast<int>(found.size()))))
+    {
+        found.push_back(processorDirectory(caseDir, static_cast<int>(found.size())));
+    }
+    return found;
+}
+
 } // namespace gsph

@@ -1,5 +1,6 @@
 #pragma once
-// Names of time directories, written and listed as OpenFOAM does.
+// Names of time directories, written, listed and matched as OpenFOAM does,
+// and the processor<N> directories of a decomposed case.
 
 #include "core/Dimension.H"
 
@@ -19,5 +20,17 @@ bool isTimeName(const std::string& name);
 
 //- The time directories of caseDir as (time, name), sorted by time; hidden and non-numeric entries are skipped.
 std::vector<std::pair<scalar, std::string>> listTimes(const std::filesystem::path& caseDir);
+
+//- True if times a and b name the same time directory (equal within 1e-9 relative).
+bool sameTime(scalar a, scalar b);
+
+//- The name of the time of times (as listTimes gives them) that is t, or "" if none is.
+std::string findTime(const std::vector<std::pair<scalar, std::string>>& times, scalar t);
+
+//- The folder processor<rank> of a decomposed case.
+std::filesystem::path processorDirectory(const std::filesystem::path& caseDir, int rank);
+
+//- The folders processor0, processor1, ... of caseDir, up to the first missing one.
+std::vector<std::filesystem::path> processorDirectories(const std::filesystem::path& caseDir);
 
 } // namespace gsph

@@ -23,6 +23,9 @@ public:
     //- Read the optional 'weights' block of decomposeParDict.
     explicit ParticleWeights(const Dictionary& decomposeParDict);
 
+    //- The weight of a particle of the given type.
+    double of(int type) const;
+
     //- The weight of each of the first n particles of the given types.
     std::vector<double> of(const std::vector<int>& type, size_t n) const;
 

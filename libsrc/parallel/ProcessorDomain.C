@@ -47,19 +47,21 @@ void ProcessorDomain::distribute(ParticleSet& particles)
 {
     const Communicator& comm = Communicator::world();
     imbalance_ = imbalanceOf(comm.gather(weights_.total(particles.type, particles.nReal())));
-    if (maxImbalance_ > 1 && imbalance_ > maxImbalance_)
+    const bool rebalance = maxImbalance_ > 1 && imbalance_ > maxImbalance_;
+    if (rebalance)
     {
         decomposition_ = Decomposition::build
         (
             *method_, comm.size(), particles.position, weights_.of(particles.type, particles.nReal()),
             particles.nReal(), comm
         );
-        migrated_ += migrate(particles, decomposition_);
-        imbalanceAfter_ = imbalanceOf(comm.gather(weights_.total(particles.type, particles.nReal())));
-        ++rebalances_;
-        return;
     }
     migrated_ += migrate(particles, decomposition_);
+    if (rebalance)
+    {
+        imbalanceAfter_ = imbalanceOf(comm.gather(weights_.total(particles.type, particles.nReal())));
+        ++rebalances_;
+    }
 }
 
 long ProcessorDomain::migrate(ParticleSet& particles, const Decomposition& decomposition)

@@ -5,8 +5,6 @@
 #include "io/TimeName.H"
 #include "parallel/Communicator.H"
 
-#include <cmath>
-
 namespace gsph
 {
 
@@ -31,10 +29,8 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
         );
     }
     if (control.startFromLatest()) return times.back().second;
-    for (const auto& [t, name] : times)
-    {
-        if (std::abs(t - control.startTime()) <= 1e-9*std::max(1.0, std::abs(t))) return name;
-    }
+    const std::string name = findTime(times, control.startTime());
+    if (!name.empty()) return name;
     throw FatalError
     (
         "startFrom startTime, but no time directory for startTime "
@@ -47,27 +43,28 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
 
 SphCase SphCase::read(const std::filesystem::path& caseDir)
 {
-    const TimeControl control(readDict(caseDir, "system/controlDict"));
-    const std::string startName = startDirectory(caseDir, control);
-    return readAt(caseDir, caseDir, startName, std::nullopt);
+    const Dictionary controlDict = readDict(caseDir, "system/controlDict");
+    const std::string startName = startDirectory(caseDir, TimeControl(controlDict));
+    return readAt(caseDir, controlDict, caseDir, startName, std::nullopt);
 }
 
 SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
 {
     const Communicator& comm = Communicator::world();
-    const std::filesystem::path root = caseDir/("processor" + std::to_string(comm.rank()));
+    const std::filesystem::path root = processorDirectory(caseDir, comm.rank());
     std::string reason;
     std::string where;
     std::vector<std::pair<scalar, std::string>> times;
+    std::optional<Dictionary> controlDict;
     scalar wanted = 0;
     bool latest = true;
     try
     {
-        const TimeControl control(readDict(caseDir, "system/controlDict"));
+        controlDict = readDict(caseDir, "system/controlDict");
+        const TimeControl control(*controlDict);
         latest = control.startFromLatest();
         wanted = control.startTime();
-        int decomposed = 0;
-        while (std::filesystem::is_directory(caseDir/("processor" + std::to_string(decomposed)))) ++decomposed;
+        const int decomposed = static_cast<int>(processorDirectories(caseDir).size());
         if (decomposed > 0 && decomposed != comm.size())
         {
             throw FatalError
@@ -93,11 +90,7 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
     comm.throwIfAnyFailed(reason, where);
     // The latest time every rank has: a run stopped while writing left it on some ranks only.
     if (latest) wanted = comm.min(times.back().first);
-    std::string startName;
-    for (const auto& [t, name] : times)
-    {
-        if (std::abs(t - wanted) <= 1e-9*std::max(1.0, std::abs(t))) startName = name;
-    }
+    const std::string startName = findTime(times, wanted);
     comm.throwIfAnyFailed
     (
         startName.empty() ? "no time directory for time " + std::to_string(wanted) + " (the other ranks have it)" : "",
@@ -120,7 +113,7 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
     SphCase c;
     try
     {
-        c = readAt(caseDir, root, startName, std::move(start));
+        c = readAt(caseDir, *controlDict, root, startName, std::move(start));
         const auto cuts = c.start.uniform.find("decomposition");
         const std::filesystem::path cutsFile = root/startName/"uniform"/"decomposition";
         if (cuts == c.start.uniform.end())
@@ -142,6 +135,7 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
 SphCase SphCase::readAt
 (
     const std::filesystem::path& caseDir,
+    const Dictionary& controlDict,
     const std::filesystem::path& timeRoot,
     const std::string& startName,
     std::optional<TimeDirectory> start
@@ -150,7 +144,6 @@ SphCase SphCase::readAt
     SphCase c;
     c.caseDir = caseDir;
     c.timeRoot = timeRoot;
-    const Dictionary controlDict = readDict(caseDir, "system/controlDict");
     c.control = std::make_unique<TimeControl>(controlDict);
 
     const Dictionary physical = readDict(caseDir, "constant/physicalProperties");

@@ -16,6 +16,8 @@
 namespace gsph
 {
 
+class Dictionary;
+
 //- Everything a solver run needs from a case folder.
 struct SphCase
 {
@@ -47,12 +49,13 @@ struct SphCase
     static SphCase readDecomposed(const std::filesystem::path& caseDir);
 
 private:
-    //- Read the case with its time directories under timeRoot, starting from
-    //- startName, whose contents are start if given (read here, after the
-    //- dictionaries, if not).
+    //- Read the case (its system/controlDict already parsed) with its time
+    //- directories under timeRoot, starting from startName, whose contents are
+    //- start if given (read here, after the dictionaries, if not).
     static SphCase readAt
     (
         const std::filesystem::path& caseDir,
+        const Dictionary& controlDict,
         const std::filesystem::path& timeRoot,
         const std::string& startName,
         std::optional<TimeDirectory> start

@@ -24,7 +24,6 @@
 #include "parallel/ProcessorDomain.H"
 #include "timeControl/TimeControl.H"
 
-#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -34,15 +33,13 @@ namespace fs = std::filesystem;
 namespace
 {
 
-//- The elements of values whose owner is rank.
+//- The elements of values at the indices members.
 template<class T>
-std::vector<T> part(const std::vector<T>& values, const std::vector<int>& owner, int rank)
+std::vector<T> part(const std::vector<T>& values, const std::vector<size_t>& members)
 {
     std::vector<T> result;
-    for (size_t i = 0; i < values.size(); ++i)
-    {
-        if (owner[i] == rank) result.push_back(values[i]);
-    }
+    result.reserve(members.size());
+    for (const size_t i : members) result.push_back(values[i]);
     return result;
 }
 
@@ -53,11 +50,9 @@ std::string chosenTime(const fs::path& caseDir, const boost::program_options::va
     if (times.empty()) throw FatalError("no time directory to decompose (run particleGen first)", FatalError::inDirectory(caseDir));
     if (!options.count("time")) return times.back().second;
     const double wanted = options["time"].as<double>();
-    for (const auto& [t, name] : times)
-    {
-        if (std::abs(t - wanted) <= 1e-9*std::max(1.0, std::abs(t))) return name;
-    }
-    throw FatalError("no time directory for time " + std::to_string(wanted), "-time");
+    const std::string name = findTime(times, wanted);
+    if (name.empty()) throw FatalError("no time directory for time " + std::to_string(wanted), "-time");
+    return name;
 }
 
 } // namespace
@@ -81,6 +76,7 @@ int main(int argc, char** argv)
             const int parts = dict.getBounded<int>("numberOfSubdomains", 1, 1 << 24);
             const auto method = DecompositionMethod::create(dict);
             const ParticleWeights weights(dict);
+            // Checked here, used by the solver's rebalancing.
             dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6);
             const TimeControl control(Dictionary::readFile(caseDir/"system/controlDict"));
 
@@ -116,14 +112,13 @@ int main(int argc, char** argv)
             }
             const std::vector<double> weight = weights.of(types->second, n);
             const Decomposition decomposition = Decomposition::build(*method, parts, x, weight, n, Communicator::world());
-            std::vector<int> owner(n);
-            std::vector<long> counts(static_cast<size_t>(parts), 0);
+            std::vector<std::vector<size_t>> members(static_cast<size_t>(parts));
             std::vector<double> loads(static_cast<size_t>(parts), 0);
             for (size_t i = 0; i < n; ++i)
             {
-                owner[i] = decomposition.owner(x[i]);
-                ++counts[owner[i]];
-                loads[owner[i]] += weight[i];
+                const int owner = decomposition.owner(x[i]);
+                members[owner].push_back(i);
+                loads[owner] += weight[i];
             }
             std::cout << "Decomposing time " << timeName << ": " << n << " particles into " << parts
                       << " subdomains by " << method->name() << "\n";
@@ -133,14 +128,14 @@ int main(int argc, char** argv)
                 sub.time = whole.time;
                 sub.timeIndex = whole.timeIndex;
                 sub.state = whole.state;
-                for (const auto& [name, values] : whole.fields.scalars) sub.fields.scalars[name] = part(values, owner, r);
-                for (const auto& [name, values] : whole.fields.vectors) sub.fields.vectors[name] = part(values, owner, r);
-                for (const auto& [name, values] : whole.fields.labels) sub.fields.labels[name] = part(values, owner, r);
+                for (const auto& [name, values] : whole.fields.scalars) sub.fields.scalars[name] = part(values, members[r]);
+                for (const auto& [name, values] : whole.fields.vectors) sub.fields.vectors[name] = part(values, members[r]);
+                for (const auto& [name, values] : whole.fields.labels) sub.fields.labels[name] = part(values, members[r]);
                 sub.uniform["decomposition"] = decomposition.text();
-                const fs::path root = caseDir/("processor" + std::to_string(r));
+                const fs::path root = processorDirectory(caseDir, r);
                 fs::create_directories(root);
                 sub.write(root, control.format(), control.precision());
-                std::cout << "    processor" << r << " : " << counts[r] << " particles, load " << loads[r] << "\n";
+                std::cout << "    processor" << r << " : " << members[r].size() << " particles, load " << loads[r] << "\n";
             }
             std::cout << "Imbalance (largest load over mean) " << std::setprecision(4)
                       << ProcessorDomain::imbalanceOf(loads) << "\n\nEnd\n";

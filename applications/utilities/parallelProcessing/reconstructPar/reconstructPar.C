@@ -13,7 +13,6 @@
 #include "timeControl/TimeControl.H"
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <numeric>
 
@@ -81,25 +80,15 @@ int main(int argc, char** argv)
         {
             const fs::path caseDir = app.caseDir();
             const TimeControl control(Dictionary::readFile(caseDir/"system/controlDict"));
-            std::vector<fs::path> roots;
-            while (fs::is_directory(caseDir/("processor" + std::to_string(roots.size()))))
-            {
-                roots.push_back(caseDir/("processor" + std::to_string(roots.size())));
-            }
+            const std::vector<fs::path> roots = processorDirectories(caseDir);
             if (roots.empty()) throw FatalError("no processor0 directory (run decomposePar first)", FatalError::inDirectory(caseDir));
             auto times = listTimes(roots.front());
             if (app.options().count("time"))
             {
                 const double wanted = app.options()["time"].as<double>();
-                times.erase
-                (
-                    std::remove_if(times.begin(), times.end(), [&](const auto& t)
-                    {
-                        return std::abs(t.first - wanted) > 1e-9*std::max(1.0, std::abs(wanted));
-                    }),
-                    times.end()
-                );
-                if (times.empty()) throw FatalError("no time directory for time " + std::to_string(wanted), "-time");
+                const std::string name = findTime(times, wanted);
+                if (name.empty()) throw FatalError("no time directory for time " + std::to_string(wanted), "-time");
+                times = {{wanted, name}};
             }
             else if (app.options().count("latestTime") && !times.empty()) times.erase(times.begin(), times.end() - 1);
             std::cout << "Reconstructing " << times.size() << " times from " << roots.size() << " processors\n";

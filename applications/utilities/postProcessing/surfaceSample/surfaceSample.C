@@ -556,7 +556,7 @@ int main(int argc, char** argv)
                 selected.clear();
                 for (const auto& entry : times)
                 {
-                    if (entry.second == wanted || std::abs(entry.first - t) <= 1e-9*std::max<scalar>(1, std::abs(t)))
+                    if (entry.second == wanted || sameTime(entry.first, t))
                     {
                         selected.push_back(entry);
                     }
