@@ -251,9 +251,9 @@ int SolverRun::run()
     if (comm.parallel()) std::cout << " on " << comm.size() << " ranks";
     std::cout << "), h = " << system.h() << " m, time scheme "
               << case_.integrator->name();
-    if (system.sidewalls())
+    if (system.friction().sidewalls())
     {
-        std::cout << ", side walls " << system.sidewalls()->name() << " " << system.sidewalls()->width()
+        std::cout << ", side walls " << system.friction().sidewalls()->name() << " " << system.friction().sidewalls()->width()
                   << " m apart";
     }
     const Halo& halo = system.boundaries().halo();

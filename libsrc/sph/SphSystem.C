@@ -46,7 +46,7 @@ SphSystem::SphSystem
     boundaries_(std::move(boundaries)),
     search_(table_.radius(), skinFraction),
     walls_(table_, gravity_),
-    sidewalls_(std::move(sidewalls))
+    friction_(std::move(sidewalls))
 {
     if (schemes_.viscous != SphSchemes::Viscous::none && !rheology_)
     {
@@ -90,19 +90,15 @@ void SphSystem::rebuildNeighbours()
 {
     search_.rebuild(particles_, boundaries_.halo(), domain_.get());
     if (needsWallPartners()) walls_.build(search_.list(), particles_.type.data(), particles_.nReal());
+    friction_.markWalls(particles_, boundaries_);
     // Walls seen as no-slip (mirrored or their own velocity) or, for coulomb
-    // walls, as slipping (the material's own velocity); coulombMu_ is -1 but
-    // on coulomb wall particles.
+    // walls, as slipping (the material's own velocity).
+    const scalar* wallMu = friction_.wallMu();
     seenAs_.assign(particles_.nReal(), WallBoundary::Seen::own);
-    coulombMu_.assign(particles_.size(), -1);
-    for (size_t i = 0; i < particles_.size(); ++i)
+    for (size_t i = 0; i < particles_.nReal(); ++i)
     {
         if (particles_.type[i] != boundary) continue;
-        const WallFriction& wall = boundaries_.wallFriction(particles_.group[i]);
-        const bool coulomb = wall.kind() == WallFriction::Kind::coulomb;
-        if (coulomb) coulombMu_[i] = wall.mu();
-        if (i >= particles_.nReal()) continue;
-        if (coulomb) seenAs_[i] = WallBoundary::Seen::mean;
+        if (wallMu[i] >= 0) seenAs_[i] = WallBoundary::Seen::mean;
         else if (schemes_.extrapolateWallVelocity) seenAs_[i] = WallBoundary::Seen::mirrored;
     }
 }
@@ -299,16 +295,11 @@ void SphSystem::computeForces()
     scalar* muMaxOf = muMax_.data();
     // Coulomb walls: each material particle's pressure force from them, that
     // force weighted by their mu_w, and their colour gradient (the normal).
-    const scalar* coulombMu = coulombMu_.data();
-    if constexpr (CoulombWalls)
-    {
-        wallForce_.assign(nReal, Vector::Zero());
-        wallFrictionForce_.assign(nReal, Vector::Zero());
-        wallColour_.assign(nReal, Vector::Zero());
-    }
-    Vector* wallForceOf = wallForce_.data();
-    Vector* wallFrictionOf = wallFrictionForce_.data();
-    Vector* wallColourOf = wallColour_.data();
+    const scalar* coulombMu = friction_.wallMu();
+    if constexpr (CoulombWalls) friction_.resetWallSums(nReal);
+    Vector* wallForceOf = friction_.wallForce();
+    Vector* wallFrictionOf = friction_.wallFrictionForce();
+    Vector* wallColourOf = friction_.wallColour();
 
     // Each pair once: i gets m_j f and j gets -m_i f for the momentum terms
     // (f antisymmetric per unit mass), and the continuity and diffusion terms
@@ -443,38 +434,7 @@ void SphSystem::computeForces()
         acceleration_[i] = type[i] == material ? Vector(acceleration_[i] + gravity_) : Vector::Zero();
         if (wallsExtrapolated && type[i] == boundary) densityRate_[i] = 0;
     });
-    if constexpr (CoulombWalls) setWallFriction();
-}
-
-void SphSystem::setSidewallFriction()
-{
-    const int* type = particles_.type.data();
-    const scalar* rho = particles_.density.data();
-    sidewallFriction_.reset(particles_.nReal());
-    forEachParticle(particles_.nReal(), [&](size_t i)
-    {
-        if (type[i] != material) return;
-        // In the plane of the flow every direction is along the side walls.
-        sidewallFriction_.set(i, sidewalls_->deceleration(pressure_[i], rho[i]), Vector::Zero());
-    });
-    sidewallFriction_.finish();
-}
-
-void SphSystem::setWallFriction()
-{
-    const int* type = particles_.type.data();
-    wallFriction_.reset(particles_.nReal());
-    forEachParticle(particles_.nReal(), [&](size_t i)
-    {
-        // The colour gradient sum_w V_w grad_i W points into the walls: n is
-        // the wall normal into the material, N the push along it (none if it pulls).
-        const scalar size = wallColour_[i].norm();
-        if (type[i] != material || !(size > 0)) return;
-        const Vector n = -wallColour_[i]/size;
-        const scalar push = wallForce_[i].dot(n);
-        if (push > 0) wallFriction_.set(i, std::max(wallFrictionForce_[i].dot(n), scalar(0)), n);
-    });
-    wallFriction_.finish();
+    if constexpr (CoulombWalls) friction_.setWalls(particles_);
 }
 
 void SphSystem::computeRates()
@@ -526,7 +486,7 @@ void SphSystem::computeRates()
     };
     if (schemes_.artificialViscosity) dispatchDiffusion(std::true_type());
     else dispatchDiffusion(std::false_type());
-    if (sidewalls_) setSidewallFriction();
+    friction_.setSidewalls(particles_, pressure_);
 }
 
 TimeStepLimits SphSystem::limits() const

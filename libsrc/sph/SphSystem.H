@@ -15,7 +15,7 @@
 #include "parallel/ProcessorDomain.H"
 #include "particles/ParticleSet.H"
 #include "rheology/Rheology.H"
-#include "sph/CoulombFriction.H"
+#include "sph/FrictionBounds.H"
 #include "sph/NeighbourhoodGeometry.H"
 #include "sph/SphSchemes.H"
 #include "sph/TimeStepLimits.H"
@@ -84,19 +84,8 @@ public:
     //- Advance the stress treatment's state from its start-of-step value over dt.
     void advanceStress(const std::vector<std::vector<scalar>>& extraAtStart, scalar dt);
 
-    //- True if some particle rubs on side walls or a coulomb wall at the state of the last computeRates().
-    bool hasFriction() const { return sidewallFriction_.any() || wallFriction_.any(); }
-
-    //- Apply the side walls' and coulomb walls' friction of particle i over dt to its
-    //- updated velocity v (CoulombFriction: each stops a particle, never reverses it).
-    void applyFriction(Vector& v, size_t i, scalar dt) const
-    {
-        if (sidewallFriction_.any()) sidewallFriction_.apply(v, i, dt);
-        if (wallFriction_.any()) wallFriction_.apply(v, i, dt);
-    }
-
-    //- The side walls' friction (null for plane strain).
-    const SidewallFriction* sidewalls() const { return sidewalls_.get(); }
+    //- The side walls' and coulomb walls' friction bounds at the state of the last computeRates().
+    const FrictionBounds& friction() const { return friction_; }
 
     //- Clamp boundary densities from below at rho0 (if the scheme asks for it).
     void clampBoundaryDensity();
@@ -172,13 +161,6 @@ private:
     template<bool ArtificialViscosity, SphSchemes::Diffusion Diffusion, ViscousPass Viscous, bool CoulombWalls>
     void computeForces();
 
-    //- The side walls' friction bound 2 mu_w p/(rho W) of each material particle.
-    void setSidewallFriction();
-
-    //- The friction bound mu_w N of each material particle next to a coulomb
-    //- wall, from the force pass's sums (wallForce_, wallFrictionForce_, wallColour_).
-    void setWallFriction();
-
     //- The inputs of the stress treatment for the real particles.
     StressInputs stressInputs() const;
 
@@ -208,20 +190,8 @@ private:
     WallBoundary walls_;
     //- How each real particle's velocity appears to the viscous terms.
     std::vector<WallBoundary::Seen> seenAs_;
-    //- Friction coefficient of each coulomb wall particle, -1 elsewhere (halo included).
-    std::vector<scalar> coulombMu_;
-    //- Pressure force per unit mass on each particle from coulomb walls.
-    std::vector<Vector> wallForce_;
-    //- The same force weighted by each wall's mu_w.
-    std::vector<Vector> wallFrictionForce_;
-    //- Colour gradient sum_w V_w grad W of the coulomb walls at each particle.
-    std::vector<Vector> wallColour_;
-    //- The coulomb walls' friction on each particle.
-    CoulombFriction wallFriction_;
-    //- The side walls' friction model (null for plane strain).
-    std::unique_ptr<SidewallFriction> sidewalls_;
-    //- The side walls' friction on each particle.
-    CoulombFriction sidewallFriction_;
+    //- The friction pass: the side walls' and coulomb walls' bounds, and the walls' sums.
+    FrictionBounds friction_;
     //- This rank's subdomain (null in a serial run).
     std::unique_ptr<ProcessorDomain> domain_;
     //- Time per part of the step.

@@ -34,7 +34,7 @@ void PredictorCorrector::step(SphSystem& system, scalar t, scalar dt)
         const auto& G = system.densityRate();
         const auto& F = system.acceleration();
         const scalar half = 0.5*dt;
-        const bool friction = system.hasFriction();
+        const bool friction = system.friction().any();
         #pragma omp parallel for schedule(static)
         for (size_t i = 0; i < n; ++i)
         {
@@ -42,7 +42,7 @@ void PredictorCorrector::step(SphSystem& system, scalar t, scalar dt)
             p.position[i] = x0_[i] + half*v0_[i];
             p.velocity[i] = p.type[i] == material
                 ? Vector(v0_[i] + half*F[i]) : bc.groupVelocity(p.group[i], t + half);
-            if (friction && p.type[i] == material) system.applyFriction(p.velocity[i], i, half);
+            if (friction && p.type[i] == material) system.friction().apply(p.velocity[i], i, half);
         }
         system.advanceStress(extra0_, half);
         system.clampBoundaryDensity();
@@ -57,7 +57,7 @@ void PredictorCorrector::step(SphSystem& system, scalar t, scalar dt)
         const auto& G = system.densityRate();
         const auto& F = system.acceleration();
         // Corrector and final step (eqs 18-19): phi^{n+1} = phi^n + dt * rate^{n+1/2}.
-        const bool friction = system.hasFriction();
+        const bool friction = system.friction().any();
         #pragma omp parallel for schedule(static)
         for (size_t i = 0; i < n; ++i)
         {
@@ -65,7 +65,7 @@ void PredictorCorrector::step(SphSystem& system, scalar t, scalar dt)
             p.position[i] = x0_[i] + dt*p.velocity[i];
             p.velocity[i] = p.type[i] == material
                 ? Vector(v0_[i] + dt*F[i]) : bc.groupVelocity(p.group[i], t + dt);
-            if (friction && p.type[i] == material) system.applyFriction(p.velocity[i], i, dt);
+            if (friction && p.type[i] == material) system.friction().apply(p.velocity[i], i, dt);
         }
         system.advanceStress(extra0_, dt);
         system.clampBoundaryDensity();

@@ -107,7 +107,7 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
     }
     const auto& G = system.densityRate();
     const auto& F = system.acceleration();
-    const bool friction = system.hasFriction();
+    const bool friction = system.friction().any();
     #pragma omp parallel for schedule(static)
     for (size_t i = 0; i < n; ++i)
     {
@@ -127,10 +127,10 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
             {
                 // The friction over the leap; the position takes the part of
                 // it that acts over its own dt (a particle held at rest stays put).
-                system.applyFriction(next, i, leap);
+                system.friction().apply(next, i, leap);
                 const Vector free = v + dt*F[i];
                 Vector held = free;
-                system.applyFriction(held, i, dt);
+                system.friction().apply(held, i, dt);
                 acceleration += (held - free)/dt;
             }
             p.position[i] += dt*v + 0.5*dt*dt*acceleration;

@@ -1,0 +1,158 @@
+// The friction pass (gsph::FrictionBounds) on a hand-made set of particles:
+// without side walls or coulomb walls it sets no bound; the side walls'
+// bound is 2 mu_w p / (rho W) on material particles only, none under
+// tension, in every direction of the plane; a coulomb wall's bound is mu_w
+// times the wall's push along the normal into the material, none where the
+// wall pulls, and it takes only the velocity along the wall. Applied, each
+// bound stops a slow particle and slows a fast one along its own direction.
+
+#include "boundaries/BoundaryConditions.H"
+#include "bodyForces/SidewallFriction.H"
+#include "io/Dictionary.H"
+#include "particles/ParticleSet.H"
+#include "particles/ParticleType.H"
+#include "sph/FrictionBounds.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+// Everything in its own namespace: the unit tests compile as a unity build.
+namespace frictionBoundsTest
+{
+
+namespace
+{
+
+using gsph::Dictionary;
+using gsph::scalar;
+using gsph::Vector;
+
+constexpr scalar rho = 1550;
+constexpr scalar width = 0.045;
+constexpr scalar muW = 0.4;
+
+//- Four particles: three material (pressures set by the test), one wall of group 1.
+gsph::ParticleSet particles()
+{
+    gsph::ParticleSet p;
+    p.resize(4);
+    for (int k = 0; k < 4; ++k)
+    {
+        p.position[k] = Vector::Zero();
+        p.position[k][0] = 0.01*k;
+        p.velocity[k] = Vector::Zero();
+        p.density[k] = rho;
+        p.mass[k] = 1;
+        p.type[k] = k < 3 ? gsph::material : gsph::boundary;
+        p.group[k] = k < 3 ? 0 : 1;
+        p.id[k] = k;
+    }
+    return p;
+}
+
+//- The boundary conditions with group 1 a wall of the given text ("" for no-slip).
+gsph::BoundaryConditions walls(const gsph::ParticleSet& p, const std::string& wall)
+{
+    return gsph::BoundaryConditions
+    (
+        Dictionary::readString
+        (
+            "boundaries { floor { group 1; motion fixed; " + wall + " } }\n", "boundaryProperties"
+        ),
+        p
+    );
+}
+
+//- Coulomb side walls W apart with friction coefficient muW.
+std::unique_ptr<gsph::SidewallFriction> sidewalls()
+{
+    return gsph::SidewallFriction::create
+    (
+        Dictionary::readString
+        (
+            "sidewallFriction coulomb;\ncoulombCoeffs { width " + std::to_string(width) + "; muW "
+          + std::to_string(muW) + "; }\n",
+            "sidewallProperties"
+        )
+    );
+}
+
+TEST(FrictionBounds, NothingWithoutSideWallsOrCoulombWalls)
+{
+    const auto p = particles();
+    gsph::FrictionBounds friction(nullptr);
+    friction.markWalls(p, walls(p, ""));
+    for (size_t i = 0; i < p.size(); ++i) EXPECT_EQ(friction.wallMu()[i], -1);
+    friction.setSidewalls(p, {100, 200, 300, 400});
+    EXPECT_FALSE(friction.any());
+    EXPECT_EQ(friction.sidewalls(), nullptr);
+    Vector v = Vector::Constant(0.3);
+    friction.apply(v, 0, 1);
+    EXPECT_EQ(v, Vector::Constant(0.3)) << "no bound, no friction";
+}
+
+TEST(FrictionBounds, SidewallBoundIsTwoMuPOverRhoWOnMaterial)
+{
+    const auto p = particles();
+    gsph::FrictionBounds friction(sidewalls());
+    friction.markWalls(p, walls(p, ""));
+    friction.setSidewalls(p, {300, -50, 0, 900});
+    ASSERT_TRUE(friction.any());
+    const scalar bound = 2*muW*300/(rho*width);
+    EXPECT_NEAR(friction.sidewallFriction().bound(0), bound, 1e-12);
+    EXPECT_EQ(friction.sidewallFriction().bound(1), 0) << "walls under tension hold nothing";
+    EXPECT_EQ(friction.sidewallFriction().bound(2), 0);
+    EXPECT_EQ(friction.sidewallFriction().bound(3), 0) << "a wall particle feels no side walls";
+
+    // Every direction of the plane lies along the side walls: a fast particle
+    // loses dt b of its speed and keeps its direction, a slow one stops.
+    const scalar dt = 0.01;
+    Vector fast = Vector::Zero();
+    fast[0] = 0.6;
+    fast[1] = -0.8;
+    friction.apply(fast, 0, dt);
+    EXPECT_NEAR(fast.norm(), 1 - dt*bound, 1e-12);
+    EXPECT_NEAR(fast[1]/fast[0], -0.8/0.6, 1e-12);
+    Vector slow = Vector::Zero();
+    slow[1] = 0.5*dt*bound;
+    friction.apply(slow, 0, dt);
+    EXPECT_EQ(slow, Vector::Zero()) << "the friction stops a particle, never reverses it";
+}
+
+TEST(FrictionBounds, CoulombWallBoundIsMuTimesThePush)
+{
+    const auto p = particles();
+    gsph::FrictionBounds friction(nullptr);
+    friction.markWalls(p, walls(p, "wall coulomb; muW 0.3;"));
+    EXPECT_EQ(friction.wallMu()[0], -1);
+    EXPECT_EQ(friction.wallMu()[3], 0.3);
+
+    // A floor below particles 0 and 1: its colour gradient points down (into
+    // the wall). It pushes particle 0 up with 5 m/s^2 and pulls particle 1 down.
+    friction.resetWallSums(p.nReal());
+    const Vector down = -Vector::Unit(gsph::dim - 1);
+    friction.wallColour()[0] = 2*down;
+    friction.wallForce()[0] = -5*down;
+    friction.wallFrictionForce()[0] = -0.3*5*down;
+    friction.wallColour()[1] = 2*down;
+    friction.wallForce()[1] = 5*down;
+    friction.wallFrictionForce()[1] = 0.3*5*down;
+    friction.setWalls(p);
+    ASSERT_TRUE(friction.any());
+    EXPECT_NEAR(friction.wallFriction().bound(0), 1.5, 1e-12);
+    EXPECT_EQ(friction.wallFriction().bound(1), 0) << "a wall that pulls holds nothing";
+    EXPECT_EQ(friction.wallFriction().bound(2), 0) << "no wall in reach";
+
+    // Along the wall the speed drops by dt mu_w N; across it nothing changes.
+    const scalar dt = 0.1;
+    Vector v = -0.2*down;
+    v[0] = 1;
+    friction.apply(v, 0, dt);
+    EXPECT_NEAR(v[0], 1 - dt*1.5, 1e-12);
+    EXPECT_NEAR(v.dot(-down), 0.2, 1e-12);
+}
+
+} // namespace
+
+} // namespace frictionBoundsTest
