@@ -5,6 +5,7 @@
 // times the wall's push along the normal into the material, none where the
 // wall pulls, and it takes only the velocity along the wall. Applied, each
 // bound stops a slow particle and slows a fast one along its own direction.
+// The 3D build runs the coulomb-wall tests (side walls are a plane model).
 
 #include "boundaries/BoundaryConditions.H"
 #include "bodyForces/SidewallFriction.H"
@@ -94,6 +95,7 @@ TEST(FrictionBounds, NothingWithoutSideWallsOrCoulombWalls)
 
 TEST(FrictionBounds, SidewallBoundIsTwoMuPOverRhoWOnMaterial)
 {
+    if (gsph::dim != 2) GTEST_SKIP() << "side walls are a plane model: 3D refuses them (SidewallFriction3DTest)";
     const auto p = particles();
     gsph::FrictionBounds friction(sidewalls());
     friction.markWalls(p, walls(p, ""));
