@@ -17,8 +17,6 @@ namespace
 {
 //- Skin of the neighbour lists as a fraction of the kernel support.
 constexpr scalar skinFraction = 0.1;
-//- Largest inertial number written (it is unbounded at zero pressure).
-constexpr scalar maxReportedI = 1e6;
 }
 
 SphSystem::SphSystem
@@ -42,7 +40,6 @@ SphSystem::SphSystem
     eos_(eos),
     gravity_(gravity),
     rheology_(std::move(rheology)),
-    treatment_(std::move(treatment)),
     boundaries_(std::move(boundaries)),
     search_(table_.radius(), skinFraction),
     walls_(table_, gravity_),
@@ -63,8 +60,8 @@ SphSystem::SphSystem
     }
     if (schemes_.viscous == SphSchemes::Viscous::stressTensor)
     {
-        if (!treatment_) throw FatalError("viscousTerm stressTensor needs a stress treatment");
-        treatment_->initialise(particles_);
+        if (!treatment) throw FatalError("viscousTerm stressTensor needs a stress treatment");
+        stress_ = std::make_unique<StressPass>(*rheology_, std::move(treatment), particles_);
     }
     if (boundaries_.anyCoulombWall() && schemes_.viscous != SphSchemes::Viscous::stressTensor)
     {
@@ -168,14 +165,6 @@ void SphSystem::computeWallVelocity()
     particles_.copyToHalo(wallVelocity_);
 }
 
-StressInputs SphSystem::stressInputs() const
-{
-    return StressInputs
-    {
-        geometry_.velocityGradient(), strainRate_, granularPressure_, viscosity_, particles_.nReal()
-    };
-}
-
 void SphSystem::computeViscousGeometry()
 {
     // The Laplacian serves only the viscous terms, the velocity gradient only the stress
@@ -184,69 +173,6 @@ void SphSystem::computeViscousGeometry()
     const bool gradient = schemes_.viscous == SphSchemes::Viscous::stressTensor;
     const Vector* v = gradient ? wallVelocity_.data() : particles_.velocity.data();
     geometry_.compute(search_, table_, particles_, volume_.data(), v, h_, viscous, gradient);
-}
-
-void SphSystem::computeStress()
-{
-    const size_t nReal = particles_.nReal();
-    const size_t n = particles_.size();
-    strainRate_.resize(nReal);
-    granularPressure_.resize(nReal);
-    viscosity_.resize(nReal);
-    tau_.resize(n);
-    tauOverRho2_.resize(n);
-    compactViscosity_.resize(n);
-    computeViscosity();
-    computeStressOverRho2();
-}
-
-void SphSystem::computeViscosity()
-{
-    const scalar* rho = particles_.density.data();
-    const int* type = particles_.type.data();
-    const Tensor* L = geometry_.velocityGradient().data();
-    forEachParticle(particles_.nReal(), [&](size_t i)
-    {
-        // Walls have no rheology of their own: they present the material's stress.
-        const bool materialI = type[i] == material;
-        strainRate_[i] = materialI
-            ? StressTreatment::magnitude(StressTreatment::deviatoricStrainRate(L[i])) : 0;
-        granularPressure_[i] = std::max(pressure_[i], scalar(0));
-        viscosity_[i] = materialI ? rheology_->viscosity(strainRate_[i], granularPressure_[i], rho[i]) : 0;
-    });
-}
-
-void SphSystem::computeStressOverRho2()
-{
-    const size_t nReal = particles_.nReal();
-    const scalar* rho = particles_.density.data();
-    const int* type = particles_.type.data();
-    treatment_->stress(particles_, stressInputs(), *rheology_, tau_);
-    const Tensor* L = geometry_.velocityGradient().data();
-    const scalar limit = eos_.rho0()*eos_.c0()*h_;
-    forEachParticle(nReal, [&](size_t i)
-    {
-        if (type[i] != material) return;
-        // div tau = div(eta_c L) + div(tau - eta_c L): the first part through
-        // the compact Morris operator, which damps particle-scale velocity
-        // modes that the two-pass divergence of eq 6 cannot see; the rest
-        // through eq 6. eta_c is bounded so the explicit step stays acoustic.
-        compactViscosity_[i] = treatment_->compactViscosity(viscosity_[i], limit);
-        tauOverRho2_[i] = (tau_[i] - compactViscosity_[i]*L[i])/(rho[i]*rho[i]);
-    });
-    // The material's values reach the halo first: a wall's partners include halo copies.
-    particles_.copyToHalo(tau_);
-    particles_.copyToHalo(tauOverRho2_);
-    particles_.copyToHalo(compactViscosity_);
-    walls_.stress
-    (
-        particles_.position.data(), type, rho, nReal, tau_.data(), tauOverRho2_.data(),
-        compactViscosity_.data()
-    );
-    particles_.copyToHalo(tau_, true);
-    particles_.copyToHalo(tauOverRho2_, true);
-    particles_.copyToHalo(compactViscosity_, true);
-    treatment_->storeWallStress(particles_, tau_);
 }
 
 template<bool ArtificialViscosity, SphSchemes::Diffusion Diffusion, SphSystem::ViscousPass Viscous, bool CoulombWalls>
@@ -284,8 +210,8 @@ void SphSystem::computeForces()
     const Vector* wallVelocity = wallVelocity_.data();
     const Tensor* gradientCorrection = geometry_.gradientCorrection().data();
     const scalar* laplacianCorrection = geometry_.laplacianCorrection().data();
-    const Tensor* tauOverRho2 = tauOverRho2_.data();
-    const scalar* compactViscosity = compactViscosity_.data();
+    const Tensor* tauOverRho2 = stressTerm ? stress_->tauOverRho2() : nullptr;
+    const scalar* compactViscosity = stressTerm ? stress_->compactViscosity() : nullptr;
 
     std::fill(densityRate_.begin(), densityRate_.end(), scalar(0));
     std::fill(acceleration_.begin(), acceleration_.end(), Vector::Zero());
@@ -453,7 +379,7 @@ void SphSystem::computeRates()
     if (schemes_.viscous == SphSchemes::Viscous::stressTensor)
     {
         pass = V::stress;
-        computeStress();
+        stress_->compute(particles_, pressure_, geometry_, walls_, eos_.rho0()*eos_.c0()*h_);
     }
 
     // Hoist every switch out of the loop: one compiled pair loop per combination.
@@ -497,7 +423,7 @@ TimeStepLimits SphSystem::limits() const
     for (size_t i = 0; i < nReal; ++i)
     {
         maxForce = std::max(maxForce, acceleration_[i].norm());
-        const scalar extra = treatment_ ? treatment_->extraWaveSpeedSquared(particles_.density[i]) : 0;
+        const scalar extra = stress_ ? stress_->extraWaveSpeedSquared(particles_.density[i]) : 0;
         const scalar c = std::sqrt(soundSpeed_[i]*soundSpeed_[i] + extra);
         acoustic = std::min(acoustic, h_/(c + muMax_[i]));
     }
@@ -509,7 +435,7 @@ TimeStepLimits SphSystem::limits() const
     };
     if (schemes_.viscous == SphSchemes::Viscous::stressTensor)
     {
-        limits.viscous = treatment_->viscousTimeStep(particles_, stressInputs(), h_);
+        limits.viscous = stress_->viscousTimeStep(particles_, geometry_, h_);
     }
     else if (schemes_.viscous == SphSchemes::Viscous::laminar)
     {
@@ -523,7 +449,7 @@ TimeStepLimits SphSystem::limits() const
 
 void SphSystem::advanceStress(const std::vector<std::vector<scalar>>& extraAtStart, scalar dt)
 {
-    if (treatment_) treatment_->advance(particles_, extraAtStart, stressInputs(), *rheology_, dt);
+    if (stress_) stress_->advance(particles_, extraAtStart, geometry_, dt);
 }
 
 void SphSystem::clampBoundaryDensity()
@@ -552,21 +478,7 @@ FieldData SphSystem::derivedFields() const
         p[i] = eos_.pressure(particles_.density[i]);
         speed[i] = particles_.velocity[i].norm();
     }
-    if (schemes_.viscous == SphSchemes::Viscous::stressTensor && strainRate_.size() == n)
-    {
-        fields.scalars["strainRate"] = strainRate_;
-        fields.scalars["viscosity"] = viscosity_;
-        auto& I = fields.scalars["inertialNumber"];
-        auto& mu = fields.scalars["friction"];
-        I.resize(n);
-        mu.resize(n);
-        for (size_t i = 0; i < n; ++i)
-        {
-            // I -> infinity where p -> 0 (free surface): reported up to maxReportedI.
-            I[i] = std::min(rheology_->inertialNumber(strainRate_[i], granularPressure_[i]), maxReportedI);
-            mu[i] = rheology_->friction(strainRate_[i], granularPressure_[i]);
-        }
-    }
+    if (stress_) stress_->addFields(fields, n);
     return fields;
 }
 

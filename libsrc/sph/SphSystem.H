@@ -18,6 +18,7 @@
 #include "sph/FrictionBounds.H"
 #include "sph/NeighbourhoodGeometry.H"
 #include "sph/SphSchemes.H"
+#include "sph/StressPass.H"
 #include "sph/TimeStepLimits.H"
 #include "stressTreatment/StressTreatment.H"
 
@@ -99,12 +100,6 @@ public:
     //- The boundary conditions.
     const BoundaryConditions& boundaries() const { return boundaries_; }
 
-    //- The rheology (null when there is no viscous term).
-    const Rheology* rheology() const { return rheology_.get(); }
-
-    //- The stress treatment (null when there is no stress tensor).
-    const StressTreatment* treatment() const { return treatment_.get(); }
-
     //- Gravity.
     const Vector& gravity() const { return gravity_; }
 
@@ -136,13 +131,6 @@ private:
     //- included) and, for the stress tensor, the velocity gradient (NeighbourhoodGeometry).
     void computeViscousGeometry();
 
-    //- The stress tensor: corrected velocity gradient, viscosity and stress.
-    void computeStress();
-
-    //- The stress of the treatment at this stage, divided by rho^2, halo included;
-    //- the walls present the material's (WallBoundary::stress).
-    void computeStressOverRho2();
-
     //- How the viscous term enters the force pass.
     enum class ViscousPass
     {
@@ -154,15 +142,9 @@ private:
     //- Wrap, reorder, rebuild the halo, the cells and the neighbour lists.
     void rebuildNeighbours();
 
-    //- Strain rate, granular pressure and viscosity from the velocity gradient.
-    void computeViscosity();
-
     //- The force pass, compiled for one combination of terms.
     template<bool ArtificialViscosity, SphSchemes::Diffusion Diffusion, ViscousPass Viscous, bool CoulombWalls>
     void computeForces();
-
-    //- The inputs of the stress treatment for the real particles.
-    StressInputs stressInputs() const;
 
     //- The particles.
     ParticleSet particles_;
@@ -180,8 +162,6 @@ private:
     Vector gravity_;
     //- Rheology (null if no viscous term).
     std::unique_ptr<Rheology> rheology_;
-    //- Stress treatment (null unless the stress tensor is used).
-    std::unique_ptr<StressTreatment> treatment_;
     //- Boundary conditions.
     BoundaryConditions boundaries_;
     //- The neighbour search: cells, Verlet lists, halo copies.
@@ -192,6 +172,8 @@ private:
     std::vector<WallBoundary::Seen> seenAs_;
     //- The friction pass: the side walls' and coulomb walls' bounds, and the walls' sums.
     FrictionBounds friction_;
+    //- The stress pass (null unless the stress tensor is used).
+    std::unique_ptr<StressPass> stress_;
     //- This rank's subdomain (null in a serial run).
     std::unique_ptr<ProcessorDomain> domain_;
     //- Time per part of the step.
@@ -215,18 +197,6 @@ private:
     std::vector<Vector> wallVelocity_;
     //- The corrections and the velocity gradient of each neighbourhood.
     NeighbourhoodGeometry geometry_;
-    //- Deviatoric strain-rate magnitude.
-    std::vector<scalar> strainRate_;
-    //- Granular (clipped) pressure.
-    std::vector<scalar> granularPressure_;
-    //- Effective viscosity.
-    std::vector<scalar> viscosity_;
-    //- Viscosity of the compact (Morris) part of the stress (halo included).
-    std::vector<scalar> compactViscosity_;
-    //- tau / rho^2 (halo included).
-    std::vector<Tensor> tauOverRho2_;
-    //- Stress of the treatment, and the walls' presented stress (halo included).
-    std::vector<Tensor> tau_;
 };
 
 } // namespace gsph
