@@ -43,7 +43,8 @@ SphSystem::SphSystem
     boundaries_(std::move(boundaries)),
     search_(table_.radius(), skinFraction),
     walls_(table_, gravity_),
-    friction_(std::move(sidewalls))
+    friction_(std::move(sidewalls)),
+    pressures_(eos_, schemes.extrapolateWallPressure)
 {
     if (schemes_.viscous != SphSchemes::Viscous::none && !rheology_)
     {
@@ -100,58 +101,12 @@ void SphSystem::rebuildNeighbours()
     }
 }
 
-void SphSystem::computePressure()
-{
-    const size_t n = particles_.size();
-    pressure_.resize(n);
-    soundSpeed_.resize(n);
-    pOverRho2_.resize(n);
-    volume_.resize(n);
-    // Extrapolated walls get all four from the material, just after.
-    const bool wallsExtrapolated = schemes_.extrapolateWallPressure;
-    const int* type = particles_.type.data();
-    forEachParticle(n, [&](size_t i)
-    {
-        if (wallsExtrapolated && type[i] == boundary) return;
-        const scalar rho = particles_.density[i];
-        pressure_[i] = eos_.pressure(rho);
-        soundSpeed_[i] = eos_.soundSpeed(rho);
-        pOverRho2_[i] = pressure_[i]/(rho*rho);
-        volume_[i] = particles_.mass[i]/rho;
-    });
-    if (wallsExtrapolated) extrapolateWallPressure();
-}
-
 bool SphSystem::needsWallPartners() const
 {
     const bool viscous = schemes_.viscous != SphSchemes::Viscous::none;
     return schemes_.extrapolateWallPressure
         || (viscous && schemes_.extrapolateWallVelocity)
         || schemes_.viscous == SphSchemes::Viscous::stressTensor;
-}
-
-void SphSystem::extrapolateWallPressure()
-{
-    const size_t nReal = particles_.nReal();
-    const int* type = particles_.type.data();
-    walls_.pressure
-    (
-        particles_.position.data(), type, particles_.density.data(), pressure_.data(), nReal,
-        pressure_.data()
-    );
-    forEachParticle(nReal, [&](size_t i)
-    {
-        if (type[i] != boundary) return;
-        const scalar r = eos_.density(pressure_[i]);
-        particles_.density[i] = r;
-        soundSpeed_[i] = eos_.soundSpeed(r);
-        pOverRho2_[i] = pressure_[i]/(r*r);
-        volume_[i] = particles_.mass[i]/r;
-    });
-    for (auto* field : {&particles_.density, &pressure_, &soundSpeed_, &pOverRho2_, &volume_})
-    {
-        particles_.copyToHalo(*field, true);
-    }
 }
 
 void SphSystem::computeWallVelocity()
@@ -172,7 +127,7 @@ void SphSystem::computeViscousGeometry()
     const bool viscous = schemes_.viscous != SphSchemes::Viscous::none;
     const bool gradient = schemes_.viscous == SphSchemes::Viscous::stressTensor;
     const Vector* v = gradient ? wallVelocity_.data() : particles_.velocity.data();
-    geometry_.compute(search_, table_, particles_, volume_.data(), v, h_, viscous, gradient);
+    geometry_.compute(search_, table_, particles_, pressures_.volume().data(), v, h_, viscous, gradient);
 }
 
 template<bool ArtificialViscosity, SphSchemes::Diffusion Diffusion, SphSystem::ViscousPass Viscous, bool CoulombWalls>
@@ -204,9 +159,9 @@ void SphSystem::computeForces()
     acceleration_.resize(nReal);
     muMax_.resize(nReal);
     // Raw pointers: the pair loop keeps them in registers.
-    const scalar* pOverRho2 = pOverRho2_.data();
-    const scalar* soundSpeed = soundSpeed_.data();
-    const scalar* volumeOf = volume_.data();
+    const scalar* pOverRho2 = pressures_.pOverRho2().data();
+    const scalar* soundSpeed = pressures_.soundSpeed().data();
+    const scalar* volumeOf = pressures_.volume().data();
     const Vector* wallVelocity = wallVelocity_.data();
     const Tensor* gradientCorrection = geometry_.gradientCorrection().data();
     const scalar* laplacianCorrection = geometry_.laplacianCorrection().data();
@@ -366,7 +321,7 @@ void SphSystem::computeForces()
 void SphSystem::computeRates()
 {
     Profiler::Scope timer(profiler_, Profiler::interactions);
-    computePressure();
+    pressures_.compute(particles_, walls_);
     if (schemes_.viscous != SphSchemes::Viscous::none) computeWallVelocity();
     if (schemes_.viscous != SphSchemes::Viscous::none || schemes_.gradientCorrection)
     {
@@ -379,7 +334,7 @@ void SphSystem::computeRates()
     if (schemes_.viscous == SphSchemes::Viscous::stressTensor)
     {
         pass = V::stress;
-        stress_->compute(particles_, pressure_, geometry_, walls_, eos_.rho0()*eos_.c0()*h_);
+        stress_->compute(particles_, pressures_.pressure(), geometry_, walls_, eos_.rho0()*eos_.c0()*h_);
     }
 
     // Hoist every switch out of the loop: one compiled pair loop per combination.
@@ -412,7 +367,7 @@ void SphSystem::computeRates()
     };
     if (schemes_.artificialViscosity) dispatchDiffusion(std::true_type());
     else dispatchDiffusion(std::false_type());
-    friction_.setSidewalls(particles_, pressure_);
+    friction_.setSidewalls(particles_, pressures_.pressure());
 }
 
 TimeStepLimits SphSystem::limits() const
@@ -424,7 +379,8 @@ TimeStepLimits SphSystem::limits() const
     {
         maxForce = std::max(maxForce, acceleration_[i].norm());
         const scalar extra = stress_ ? stress_->extraWaveSpeedSquared(particles_.density[i]) : 0;
-        const scalar c = std::sqrt(soundSpeed_[i]*soundSpeed_[i] + extra);
+        const scalar ci = pressures_.soundSpeed()[i];
+        const scalar c = std::sqrt(ci*ci + extra);
         acoustic = std::min(acoustic, h_/(c + muMax_[i]));
     }
     TimeStepLimits limits

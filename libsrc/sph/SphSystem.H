@@ -17,6 +17,7 @@
 #include "rheology/Rheology.H"
 #include "sph/FrictionBounds.H"
 #include "sph/NeighbourhoodGeometry.H"
+#include "sph/PressurePass.H"
 #include "sph/SphSchemes.H"
 #include "sph/StressPass.H"
 #include "sph/TimeStepLimits.H"
@@ -113,16 +114,8 @@ public:
     size_t pairCount() const { return search_.list().size(); }
 
 private:
-    //- Per-particle pressure, sound speed, P/rho^2 and volume of every particle (halo
-    //- included), from its density or, for extrapolated walls, from the material.
-    void computePressure();
-
     //- True if a pass gathers into wall particles from their material partners.
     bool needsWallPartners() const;
-
-    //- The walls' pressure from the material (WallBoundary::pressure), with the
-    //- wall density, sound speed and volume from it (halo included).
-    void extrapolateWallPressure();
 
     //- The velocity each particle presents to the viscous terms (halo included).
     void computeWallVelocity();
@@ -172,6 +165,8 @@ private:
     std::vector<WallBoundary::Seen> seenAs_;
     //- The friction pass: the side walls' and coulomb walls' bounds, and the walls' sums.
     FrictionBounds friction_;
+    //- The pressure pass: pressure, sound speed, P/rho^2 and volume of every particle.
+    PressurePass pressures_;
     //- The stress pass (null unless the stress tensor is used).
     std::unique_ptr<StressPass> stress_;
     //- This rank's subdomain (null in a serial run).
@@ -183,14 +178,6 @@ private:
     std::vector<scalar> densityRate_;
     //- Accelerations.
     std::vector<Vector> acceleration_;
-    //- Pressure (halo included).
-    std::vector<scalar> pressure_;
-    //- Sound speed (halo included).
-    std::vector<scalar> soundSpeed_;
-    //- P / rho^2 (halo included).
-    std::vector<scalar> pOverRho2_;
-    //- Volume m / rho (halo included).
-    std::vector<scalar> volume_;
     //- Largest |h v_ij . r_ij / r_ij^2| of each particle (eq 22).
     std::vector<scalar> muMax_;
     //- Velocity seen by the viscous terms (halo included).
