@@ -8,6 +8,7 @@
 #include "boundaries/BoundaryConditions.H"
 #include "equationOfState/TaitEquationOfState.H"
 #include "io/Dictionary.H"
+#include "LatticeBlock.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 #include "sph/SphSchemes.H"
@@ -40,29 +41,13 @@ inline constexpr scalar U = 0.5;
 //  with a smooth (non-solenoidal, rotational) velocity field.
 inline ParticleSet block()
 {
-    const int n = dim == 2 ? side*side : side*side*side;
-    ParticleSet p;
-    p.resize(n);
+    ParticleSet p = latticeBlock(side, dx, rho0);
     const scalar L = side*dx;
-    for (int k = 0; k < n; ++k)
+    for (size_t k = 0; k < p.size(); ++k)
     {
-        Vector x;
-        int rest = k;
-        for (int d = 0; d < dim; ++d)
-        {
-            x[d] = (rest % side + 0.5)*dx;
-            rest /= side;
-        }
-        p.position[k] = x;
-        Vector v = Vector::Zero();
-        v[0] = U*(0.6*std::sin(2*M_PI*x[1]/L) + 0.4*std::cos(M_PI*x[0]/L));
-        v[1] = U*(0.5*std::cos(2*M_PI*x[0]/L) - 0.3*std::sin(M_PI*x[1]/L));
-        p.velocity[k] = v;
-        p.density[k] = rho0;
-        p.mass[k] = rho0*std::pow(dx, dim);
-        p.type[k] = gsph::material;
-        p.group[k] = 0;
-        p.id[k] = k;
+        const Vector& x = p.position[k];
+        p.velocity[k][0] = U*(0.6*std::sin(2*M_PI*x[1]/L) + 0.4*std::cos(M_PI*x[0]/L));
+        p.velocity[k][1] = U*(0.5*std::cos(2*M_PI*x[0]/L) - 0.3*std::sin(M_PI*x[1]/L));
     }
     return p;
 }

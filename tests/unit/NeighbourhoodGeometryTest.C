@@ -4,6 +4,7 @@
 // corrections are close to the identity and to 1, truncated neighbourhoods
 // keep the plain kernel, and nothing depends on the number of threads.
 
+#include "LatticeBlock.H"
 #include "kernels/Kernel.H"
 #include "kernels/KernelTable.H"
 #include "neighbours/Halo.H"
@@ -38,21 +39,9 @@ public:
     :
         kernel_(gsph::Kernel::create("wendlandC2", "NeighbourhoodGeometryTest")),
         table_(*kernel_, h_),
-        search_(table_.radius(), 0.1)
+        search_(table_.radius(), 0.1),
+        particles_(gsph::test::latticeBlock(10, dx_, 1000))
     {
-        const int side = 10;
-        const int sites = dim == 2 ? side*side : side*side*side;
-        particles_.resize(sites);
-        for (int s = 0; s < sites; ++s)
-        {
-            int rest = s;
-            for (int d = 0; d < dim; ++d)
-            {
-                particles_.position[s][d] = (rest % side + 0.5)*dx_;
-                rest /= side;
-            }
-            particles_.id[s] = s;
-        }
         search_.rebuild(particles_, gsph::Halo(), nullptr);
         for (int a = 0; a < dim; ++a)
             for (int b = 0; b < dim; ++b) A_(a, b) = 0.3*(a + 1) - 0.7*b + 0.1*a*b;

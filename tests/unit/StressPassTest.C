@@ -8,6 +8,7 @@
 // magnitude mu(I) p of a frictional flow; under tension the granular pressure
 // is zero and so is the stress; nothing depends on the number of threads.
 
+#include "LatticeBlock.H"
 #include "boundaries/WallBoundary.H"
 #include "io/Dictionary.H"
 #include "kernels/Kernel.H"
@@ -43,6 +44,7 @@ constexpr scalar rho0 = 1550;
 constexpr scalar c0 = 20;
 constexpr scalar shearRate = 10;    // 1/s
 constexpr scalar pressure = 1000;   // Pa
+constexpr int side = 10;            // lattice sites a side
 // The glass beads of Lajeunesse et al. (2005) as in the study (method.md).
 constexpr scalar d = 1.15e-3, rhoS = 2500, I0 = 0.279, thetaS = 20.9, theta2 = 32.76;
 
@@ -64,23 +66,9 @@ public:
         search_(table_.radius(), 0.1),
         walls_(table_, Vector::Zero()),
         dict_(gsph::Dictionary::readString(rheologyText, "constant/rheologyProperties")),
-        rheology_(gsph::Rheology::create(dict_))
+        rheology_(gsph::Rheology::create(dict_)),
+        particles_(gsph::test::latticeBlock(side, dx_, rho0))
     {
-        const int side = 10;
-        const int sites = dim == 2 ? side*side : side*side*side;
-        particles_.resize(sites);
-        for (int s = 0; s < sites; ++s)
-        {
-            int rest = s;
-            for (int k = 0; k < dim; ++k)
-            {
-                particles_.position[s][k] = (rest % side + 0.5)*dx_;
-                rest /= side;
-            }
-            particles_.id[s] = s;
-            particles_.density[s] = rho0;
-            particles_.mass[s] = rho0*std::pow(dx_, dim);
-        }
         search_.rebuild(particles_, gsph::Halo(), nullptr);
         for (size_t i = 0; i < particles_.size(); ++i)
         {
