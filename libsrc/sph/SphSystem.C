@@ -62,7 +62,10 @@ SphSystem::SphSystem
     if (schemes_.viscous == SphSchemes::Viscous::stressTensor)
     {
         if (!treatment) throw FatalError("viscousTerm stressTensor needs a stress treatment");
-        stress_ = std::make_unique<StressPass>(*rheology_, std::move(treatment), particles_);
+        stress_ = std::make_unique<StressPass>
+        (
+            *rheology_, std::move(treatment), eos_.rho0()*eos_.c0()*h_, particles_
+        );
     }
     if (boundaries_.anyCoulombWall() && schemes_.viscous != SphSchemes::Viscous::stressTensor)
     {
@@ -334,7 +337,7 @@ void SphSystem::computeRates()
     if (schemes_.viscous == SphSchemes::Viscous::stressTensor)
     {
         pass = V::stress;
-        stress_->compute(particles_, pressures_.pressure(), geometry_, walls_, eos_.rho0()*eos_.c0()*h_);
+        stress_->compute(particles_, pressures_.pressure(), geometry_, walls_);
     }
 
     // Hoist every switch out of the loop: one compiled pair loop per combination.

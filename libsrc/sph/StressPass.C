@@ -21,11 +21,13 @@ StressPass::StressPass
 (
     const Rheology& rheology,
     std::unique_ptr<StressTreatment> treatment,
+    scalar compactLimit,
     ParticleSet& particles
 )
 :
     rheology_(rheology),
-    treatment_(std::move(treatment))
+    treatment_(std::move(treatment)),
+    compactLimit_(compactLimit)
 {
     treatment_->initialise(particles);
 }
@@ -40,8 +42,7 @@ void StressPass::compute
     ParticleSet& particles,
     const std::vector<scalar>& pressure,
     const NeighbourhoodGeometry& geometry,
-    const WallBoundary& walls,
-    scalar compactLimit
+    const WallBoundary& walls
 )
 {
     const size_t nReal = particles.nReal();
@@ -53,7 +54,7 @@ void StressPass::compute
     tauOverRho2_.resize(n);
     compactViscosity_.resize(n);
     computeViscosity(particles, pressure, geometry.velocityGradient().data());
-    computeStressOverRho2(particles, geometry, walls, compactLimit);
+    computeStressOverRho2(particles, geometry, walls);
 }
 
 void StressPass::computeViscosity(const ParticleSet& particles, const std::vector<scalar>& pressure, const Tensor* L)
@@ -75,8 +76,7 @@ void StressPass::computeStressOverRho2
 (
     ParticleSet& particles,
     const NeighbourhoodGeometry& geometry,
-    const WallBoundary& walls,
-    scalar compactLimit
+    const WallBoundary& walls
 )
 {
     const size_t nReal = particles.nReal();
@@ -91,7 +91,7 @@ void StressPass::computeStressOverRho2
         // the compact Morris operator, which damps particle-scale velocity
         // modes that the two-pass divergence of eq 6 cannot see; the rest
         // through eq 6. eta_c is bounded so the explicit step stays acoustic.
-        compactViscosity_[i] = treatment_->compactViscosity(viscosity_[i], compactLimit);
+        compactViscosity_[i] = treatment_->compactViscosity(viscosity_[i], compactLimit_);
         tauOverRho2_[i] = (tau_[i] - compactViscosity_[i]*L[i])/(rho[i]*rho[i]);
     });
     // The material's values reach the halo first: a wall's partners include halo copies.

@@ -26,19 +26,25 @@ class StressPass
 {
 public:
     //- The pass of the given rheology (owned by the caller, outliving the pass)
-    //- and treatment; registers the treatment's carried state on the particles.
-    StressPass(const Rheology& rheology, std::unique_ptr<StressTreatment> treatment, ParticleSet& particles);
+    //- and treatment, the compact viscosity bounded by compactLimit = rho0 c0 h;
+    //- registers the treatment's carried state on the particles.
+    StressPass
+    (
+        const Rheology& rheology,
+        std::unique_ptr<StressTreatment> treatment,
+        scalar compactLimit,
+        ParticleSet& particles
+    );
 
     //- Strain rate, granular pressure, viscosity and stress of every particle
     //- (halo included) from the pressure and the neighbourhoods' velocity
-    //- gradient; the compact viscosity is bounded by compactLimit = rho0 c0 h.
+    //- gradient.
     void compute
     (
         ParticleSet& particles,
         const std::vector<scalar>& pressure,
         const NeighbourhoodGeometry& geometry,
-        const WallBoundary& walls,
-        scalar compactLimit
+        const WallBoundary& walls
     );
 
     //- Advance the treatment's carried state from its start-of-step value over dt.
@@ -75,8 +81,7 @@ private:
     (
         ParticleSet& particles,
         const NeighbourhoodGeometry& geometry,
-        const WallBoundary& walls,
-        scalar compactLimit
+        const WallBoundary& walls
     );
 
     //- The inputs of the treatment for the real particles.
@@ -86,6 +91,8 @@ private:
     const Rheology& rheology_;
     //- The stress treatment.
     std::unique_ptr<StressTreatment> treatment_;
+    //- rho0 c0 h, the scale of the compact viscosity's bound.
+    scalar compactLimit_;
     //- Deviatoric strain-rate magnitude.
     std::vector<scalar> strainRate_;
     //- Granular (clipped) pressure.

@@ -95,11 +95,11 @@ public:
     {
         auto pass = std::make_unique<gsph::StressPass>
         (
-            *rheology_, gsph::StressTreatment::create(dict_, *rheology_, rho0, c0), particles_
+            *rheology_, gsph::StressTreatment::create(dict_, *rheology_, rho0, c0), rho0*c0*h_, particles_
         );
         const int before = omp_get_max_threads();
         omp_set_num_threads(threads);
-        pass->compute(particles_, pressure_, geometry_, walls_, rho0*c0*h_);
+        pass->compute(particles_, pressure_, geometry_, walls_);
         omp_set_num_threads(before);
         return pass;
     }
