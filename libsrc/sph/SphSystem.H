@@ -15,6 +15,7 @@
 #include "parallel/ProcessorDomain.H"
 #include "particles/ParticleSet.H"
 #include "rheology/Rheology.H"
+#include "sph/ForcePass.H"
 #include "sph/FrictionBounds.H"
 #include "sph/NeighbourhoodGeometry.H"
 #include "sph/PressurePass.H"
@@ -75,10 +76,10 @@ public:
     void computeRates();
 
     //- Density rates of the real particles.
-    const std::vector<scalar>& densityRate() const { return densityRate_; }
+    const std::vector<scalar>& densityRate() const { return forces_.densityRate(); }
 
     //- Accelerations of the real particles (gravity included).
-    const std::vector<Vector>& acceleration() const { return acceleration_; }
+    const std::vector<Vector>& acceleration() const { return forces_.acceleration(); }
 
     //- Step limits at the state of the last computeRates(), over all ranks (collective).
     TimeStepLimits limits() const;
@@ -124,20 +125,8 @@ private:
     //- included) and, for the stress tensor, the velocity gradient (NeighbourhoodGeometry).
     void computeViscousGeometry();
 
-    //- How the viscous term enters the force pass.
-    enum class ViscousPass
-    {
-        none,           //!< no viscous term
-        laminar,        //!< Morris laminar viscosity
-        stress          //!< stress tensor from a first pass (computeStress)
-    };
-
     //- Wrap, reorder, rebuild the halo, the cells and the neighbour lists.
     void rebuildNeighbours();
-
-    //- The force pass, compiled for one combination of terms.
-    template<bool ArtificialViscosity, SphSchemes::Diffusion Diffusion, ViscousPass Viscous, bool CoulombWalls>
-    void computeForces();
 
     //- The particles.
     ParticleSet particles_;
@@ -169,17 +158,13 @@ private:
     PressurePass pressures_;
     //- The stress pass (null unless the stress tensor is used).
     std::unique_ptr<StressPass> stress_;
+    //- The force pass: density rates, accelerations and eq 22's term.
+    ForcePass forces_;
     //- This rank's subdomain (null in a serial run).
     std::unique_ptr<ProcessorDomain> domain_;
     //- Time per part of the step.
     Profiler profiler_;
 
-    //- Density rates.
-    std::vector<scalar> densityRate_;
-    //- Accelerations.
-    std::vector<Vector> acceleration_;
-    //- Largest |h v_ij . r_ij / r_ij^2| of each particle (eq 22).
-    std::vector<scalar> muMax_;
     //- Velocity seen by the viscous terms (halo included).
     std::vector<Vector> wallVelocity_;
     //- The corrections and the velocity gradient of each neighbourhood.
