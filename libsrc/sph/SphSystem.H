@@ -1,8 +1,10 @@
 #pragma once
 // The SPH system of one case: particles, neighbours and models, and the rates
 // of change of density and velocity (method.md eqs 5-6) that an integrator
-// advances. Models are chosen once; the pair loop is compiled for the chosen
-// terms only, so a term that is off costs nothing.
+// advances, from its passes run in order (pressure, wall velocity,
+// neighbourhood geometry, stress, forces, friction bounds). Models are chosen
+// once; the force pass is compiled for the chosen terms only, so a term that
+// is off costs nothing.
 
 #include "bodyForces/SidewallFriction.H"
 #include "boundaries/BoundaryConditions.H"
