@@ -49,6 +49,7 @@ SphSystem::SphSystem
     boundaries_(std::move(boundaries)),
     search_(table_.radius(), skinFraction),
     walls_(table_, gravity_),
+    wallVelocity_(schemes.extrapolateWallVelocity),
     friction_(std::move(sidewalls)),
     pressures_(eos_, schemes.extrapolateWallPressure),
     forces_(schemes_, eos_, gravity_, h_, laminarViscosity(schemes, rheology_.get(), eos.rho0()))
@@ -99,16 +100,7 @@ void SphSystem::rebuildNeighbours()
     search_.rebuild(particles_, boundaries_.halo(), domain_.get());
     if (needsWallPartners()) walls_.build(search_.list(), particles_.type.data(), particles_.nReal());
     friction_.markWalls(particles_, boundaries_);
-    // Walls seen as no-slip (mirrored or their own velocity) or, for coulomb
-    // walls, as slipping (the material's own velocity).
-    const scalar* wallMu = friction_.wallMu();
-    seenAs_.assign(particles_.nReal(), WallBoundary::Seen::own);
-    for (size_t i = 0; i < particles_.nReal(); ++i)
-    {
-        if (particles_.type[i] != boundary) continue;
-        if (wallMu[i] >= 0) seenAs_[i] = WallBoundary::Seen::mean;
-        else if (schemes_.extrapolateWallVelocity) seenAs_[i] = WallBoundary::Seen::mirrored;
-    }
+    wallVelocity_.classify(particles_, friction_.wallMu());
 }
 
 bool SphSystem::needsWallPartners() const
@@ -119,24 +111,13 @@ bool SphSystem::needsWallPartners() const
         || schemes_.viscous == SphSchemes::Viscous::stressTensor;
 }
 
-void SphSystem::computeWallVelocity()
-{
-    wallVelocity_.resize(particles_.size());
-    walls_.velocity
-    (
-        particles_.position.data(), particles_.velocity.data(), particles_.type.data(),
-        seenAs_.data(), particles_.nReal(), wallVelocity_.data()
-    );
-    particles_.copyToHalo(wallVelocity_);
-}
-
 void SphSystem::computeViscousGeometry()
 {
     // The Laplacian serves only the viscous terms, the velocity gradient only the stress
-    // tensor; the gradient sees the walls with the velocity they present (computeWallVelocity).
+    // tensor; the gradient sees the walls with the velocity they present (WallVelocityPass).
     const bool viscous = schemes_.viscous != SphSchemes::Viscous::none;
     const bool gradient = schemes_.viscous == SphSchemes::Viscous::stressTensor;
-    const Vector* v = gradient ? wallVelocity_.data() : particles_.velocity.data();
+    const Vector* v = gradient ? wallVelocity_.velocity().data() : particles_.velocity.data();
     geometry_.compute(search_, table_, particles_, pressures_.volume().data(), v, h_, viscous, gradient);
 }
 
@@ -144,7 +125,7 @@ void SphSystem::computeRates()
 {
     Profiler::Scope timer(profiler_, Profiler::interactions);
     pressures_.compute(particles_, walls_);
-    if (schemes_.viscous != SphSchemes::Viscous::none) computeWallVelocity();
+    if (schemes_.viscous != SphSchemes::Viscous::none) wallVelocity_.compute(particles_, walls_);
     if (schemes_.viscous != SphSchemes::Viscous::none || schemes_.gradientCorrection)
     {
         computeViscousGeometry();
@@ -152,7 +133,7 @@ void SphSystem::computeRates()
     if (stress_) stress_->compute(particles_, pressures_.pressure(), geometry_, walls_);
     forces_.compute
     (
-        {particles_, search_, table_, pressures_, wallVelocity_, geometry_, stress_.get()},
+        {particles_, search_, table_, pressures_, wallVelocity_.velocity(), geometry_, stress_.get()},
         friction_, boundaries_.anyCoulombWall()
     );
     friction_.setSidewalls(particles_, pressures_.pressure());

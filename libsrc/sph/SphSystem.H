@@ -24,6 +24,7 @@
 #include "sph/SphSchemes.H"
 #include "sph/StressPass.H"
 #include "sph/TimeStepLimits.H"
+#include "sph/WallVelocityPass.H"
 #include "stressTreatment/StressTreatment.H"
 
 #include <memory>
@@ -120,9 +121,6 @@ private:
     //- True if a pass gathers into wall particles from their material partners.
     bool needsWallPartners() const;
 
-    //- The velocity each particle presents to the viscous terms (halo included).
-    void computeWallVelocity();
-
     //- The gradient and Laplacian corrections of each neighbourhood (halo
     //- included) and, for the stress tensor, the velocity gradient (NeighbourhoodGeometry).
     void computeViscousGeometry();
@@ -152,8 +150,8 @@ private:
     NeighbourSearch search_;
     //- What the wall particles present to the material.
     WallBoundary walls_;
-    //- How each real particle's velocity appears to the viscous terms.
-    std::vector<WallBoundary::Seen> seenAs_;
+    //- The wall-velocity pass: the velocity each particle presents to the viscous terms.
+    WallVelocityPass wallVelocity_;
     //- The friction pass: the side walls' and coulomb walls' bounds, and the walls' sums.
     FrictionBounds friction_;
     //- The pressure pass: pressure, sound speed, P/rho^2 and volume of every particle.
@@ -167,8 +165,6 @@ private:
     //- Time per part of the step.
     Profiler profiler_;
 
-    //- Velocity seen by the viscous terms (halo included).
-    std::vector<Vector> wallVelocity_;
     //- The corrections and the velocity gradient of each neighbourhood.
     NeighbourhoodGeometry geometry_;
 };
