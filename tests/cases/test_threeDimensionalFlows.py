@@ -6,10 +6,12 @@
    with the stress-tensor viscous term of the granular runs;
 2. the Bagnold chute periodic in both horizontal directions (the
    verification/bagnoldChute tutorial made 3D: 23 deg, 10 particles across
-   the 0.02 m layer, 0.016 m wide): from rest to the steady mu(I) layer; the
-   profile averaged over 2.5-4 s is the Bagnold profile (GDR MiDi 2004; Jop
-   et al. 2006) within 3 % (L2), the flow stays along x (no mean speed across
-   the slope above 1 % of the surface speed), the layer never leaves its base."""
+   the 0.02 m layer, in a periodic cell 0.012 m long and wide: six spacings,
+   just over twice the neighbour search width that a periodic direction
+   needs): from rest to the steady mu(I) layer; the profile averaged over
+   2.5-4 s is the Bagnold profile (GDR MiDi 2004; Jop et al. 2006) within
+   3 % (L2), the flow stays along x (no mean speed across the slope above
+   1 % of the surface speed), the layer never leaves its base."""
 
 import math
 import os
@@ -63,7 +65,7 @@ def poiseuille():
 
 
 def chute():
-    slope, across, depth, width = 23.0, 10, 0.02, 0.016
+    slope, across, depth, width = 23.0, 10, 0.02, 0.012
     theta = math.radians(slope)
     with case_folder("verification/bagnoldChute", "chute3D") as base:
         case = os.path.join(os.path.dirname(base), "run")
@@ -76,9 +78,9 @@ def chute():
         g = bagnoldProfile.G
         set_entry(case, PHYSICAL, "g", "(%.6f 0 %.6f)" % (g * math.sin(theta), -g * math.cos(theta)))
         write(case, GEN, "spacing %g;\nlattice square;\nwallLayers 3;\n"
-              "tank { min (0 0 0); max (0.02 %g 0.03); }\nwalls (bottom);\n"
-              "blocks { layer { min (0 0 0); max (0.02 %g %g); } }\n" % (dx, width, width, depth))
-        write(case, "constant/boundaryProperties", "periodic { x (0 0.02); y (0 %g); }\n" % width)
+              "tank { min (0 0 0); max (%g %g 0.03); }\nwalls (bottom);\n"
+              "blocks { layer { min (0 0 0); max (%g %g %g); } }\n" % (dx, width, width, width, width, depth))
+        write(case, "constant/boundaryProperties", "periodic { x (0 %g); y (0 %g); }\n" % (width, width))
         run("particleGen", case)
         out = run("granularSPHFoam", case)
         check("End" in out, "Bagnold 3D: the run ends with End")
