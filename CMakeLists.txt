@@ -19,8 +19,12 @@ if(GSPH_NATIVE AND NOT GSPH_SANITIZE)
     add_compile_options(-march=native)
 endif()
 if(GSPH_SANITIZE)
-    add_compile_options(-O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer
-        -fno-sanitize-recover=undefined)
+    # Line tables only (-g1) are enough for the sanitizers' stack traces. The
+    # null-reference and alignment checks of UBSan are left out: on the Eigen
+    # expressions they make the force pass compile three times slower, and a
+    # null access still stops the run with ASan's report of the SEGV.
+    add_compile_options(-O1 -g1 -fsanitize=address,undefined -fno-sanitize=alignment,null
+        -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
