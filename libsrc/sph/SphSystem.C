@@ -16,12 +16,12 @@ namespace
 //- Skin of the neighbour lists as a fraction of the kernel support.
 constexpr scalar skinFraction = 0.1;
 
-//- The dynamic viscosity of viscousTerm laminar (zero for any other term or
+//- The kinematic viscosity of viscousTerm laminar (zero for any other term or
 //- rheology: the constructor rejects laminar without a newtonian rheology).
-scalar laminarViscosity(const SphSchemes& schemes, const Rheology* rheology, scalar rho0)
+scalar laminarViscosity(const SphSchemes& schemes, const Rheology* rheology)
 {
     const auto* newtonian = dynamic_cast<const Newtonian*>(rheology);
-    return schemes.viscous == SphSchemes::Viscous::laminar && newtonian ? newtonian->nu()*rho0 : 0;
+    return schemes.viscous == SphSchemes::Viscous::laminar && newtonian ? newtonian->nu() : 0;
 }
 }
 
@@ -52,7 +52,7 @@ SphSystem::SphSystem
     wallVelocity_(schemes.extrapolateWallVelocity),
     friction_(std::move(sidewalls)),
     pressures_(eos_, schemes.extrapolateWallPressure),
-    forces_(schemes_, eos_, gravity_, h_, laminarViscosity(schemes, rheology_.get(), eos.rho0()))
+    forces_(schemes_, eos_, gravity_, h_, laminarViscosity(schemes, rheology_.get())*eos.rho0())
 {
     if (schemes_.viscous != SphSchemes::Viscous::none && !rheology_)
     {
@@ -164,7 +164,7 @@ TimeStepLimits SphSystem::limits() const
     }
     else if (schemes_.viscous == SphSchemes::Viscous::laminar)
     {
-        const scalar nu = static_cast<const Newtonian*>(rheology_.get())->nu();
+        const scalar nu = laminarViscosity(schemes_, rheology_.get());
         if (nu > 0) limits.viscous = 0.125*h_*h_/nu;
     }
     std::vector<double> all{limits.force, limits.acoustic, limits.viscous};
