@@ -265,8 +265,11 @@ def main():
         proc.send_signal(signal.SIGTERM)
         out = proc.communicate(timeout=120)[0].decode(errors="replace")
         last = [times(os.path.join(signalled, "processor%d" % r))[-1] for r in (0, 1)]
-        # (mpirun itself exits 1 once it has been signalled, whatever the ranks returned.)
-        check("stopped by signal 15" in out and out.rstrip().endswith("End"),
+        # (mpirun itself exits 1 once it has been signalled, whatever the ranks returned,
+        # and its event library may print a warning of its own as it tears down after
+        # the run's End: the run's log must reach End after the stop, not end with it.)
+        stop = out.find("stopped by signal 15")
+        check(stop >= 0 and "End" in out[stop:].splitlines(),
               "SIGTERM to mpirun: every rank stops cleanly (mpirun exit %s)\n%s" % (proc.returncode, out[-600:]))
         check(last[0] == last[1] and float(last[0]) < 100, "both ranks wrote the time they stopped at (%s)" % last)
         print("signalled: both ranks stopped at %s" % last[0])
