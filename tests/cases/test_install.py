@@ -136,7 +136,8 @@ def main():
     out = sh(". '%s' && . \"$GSPH_PROJECT_DIR/bin/RunFunctions\" && decomposePar -time 0.005 && "
              "runParallel granularSPHFoam && reconstructPar -latestTime && cat log.granularSPHFoam"
              % bashrc, cwd=case3d, env=env)
-    check("nProcs : 2" in out and "Dimension : 3" in out and out.rstrip().endswith("End"),
+    # (End as a line, not the log's last: mpirun may append a teardown warning of its own.)
+    check("nProcs : 2" in out and "Dimension : 3" in out and "End" in out.splitlines(),
           "runParallel runs the installed 3D solver on two ranks")
     check(os.path.isfile(os.path.join(case3d, "0.01", "position")), "reconstructPar merged the decomposed run's last time")
     shutil.rmtree(top, ignore_errors=True)
