@@ -34,8 +34,8 @@ foreach(D ${GSPH_UNIT_DIMENSIONS})
         GSPH_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/unit")
     set_target_properties(unitTests${suffix} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
     if(GSPH_SANITIZE)
-        # The tests' own code unoptimised: it compiles three to four times
-        # faster, and the library they exercise keeps -O1.
+        # The tests' own code unoptimised: it compiles almost twice as fast,
+        # and the library they exercise keeps -O1.
         target_compile_options(unitTests${suffix} PRIVATE -O0)
     endif()
     if(D EQUAL 2)
