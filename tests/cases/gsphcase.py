@@ -139,6 +139,13 @@ def run_parallel(ranks, app, case, *args, threads=1, expect=0, timeout=900):
     return out
 
 
+def reached_end(out):
+    """True if an mpirun log holds the run's End line. Not necessarily its last line:
+    Open MPI's event library may print a warning of its own as it tears down after the
+    run has ended (open-mpi/ompi#2004)."""
+    return "End" in out.splitlines()
+
+
 def execute(app, case, timeout):
     """Run an application on case with one thread; return (exit code, output), exit code None
     if it did not finish within timeout seconds."""

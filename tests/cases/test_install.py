@@ -21,7 +21,7 @@ import shutil
 import subprocess
 import tempfile
 
-from gsphcase import ROOT, check, fail, files_of, same_time_directory, set_entry
+from gsphcase import ROOT, check, fail, files_of, reached_end, same_time_directory, set_entry
 
 BUILD = os.environ.get("GSPH_BUILD", os.path.join(ROOT, "build"))
 
@@ -136,8 +136,7 @@ def main():
     out = sh(". '%s' && . \"$GSPH_PROJECT_DIR/bin/RunFunctions\" && decomposePar -time 0.005 && "
              "runParallel granularSPHFoam && reconstructPar -latestTime && cat log.granularSPHFoam"
              % bashrc, cwd=case3d, env=env)
-    # (End as a line, not the log's last: mpirun may append a teardown warning of its own.)
-    check("nProcs : 2" in out and "Dimension : 3" in out and "End" in out.splitlines(),
+    check("nProcs : 2" in out and "Dimension : 3" in out and reached_end(out),
           "runParallel runs the installed 3D solver on two ranks")
     check(os.path.isfile(os.path.join(case3d, "0.01", "position")), "reconstructPar merged the decomposed run's last time")
     shutil.rmtree(top, ignore_errors=True)

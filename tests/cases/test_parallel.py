@@ -38,8 +38,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import (BIN, case_folder, check, copy_case, files_of, read_time, run,  # noqa: E402
-                      run_parallel, same_time_directory, set_entry, times)
+from gsphcase import (BIN, case_folder, check, copy_case, files_of, reached_end, read_time,  # noqa: E402
+                      run, run_parallel, same_time_directory, set_entry, times)
 
 TUTORIAL = "granularDamBreak/a3.2"
 CONTROL = "system/controlDict"
@@ -265,11 +265,9 @@ def main():
         proc.send_signal(signal.SIGTERM)
         out = proc.communicate(timeout=120)[0].decode(errors="replace")
         last = [times(os.path.join(signalled, "processor%d" % r))[-1] for r in (0, 1)]
-        # (mpirun itself exits 1 once it has been signalled, whatever the ranks returned,
-        # and its event library may print a warning of its own as it tears down after
-        # the run's End: the run's log must reach End after the stop, not end with it.)
+        # (mpirun itself exits 1 once it has been signalled, whatever the ranks returned.)
         stop = out.find("stopped by signal 15")
-        check(stop >= 0 and "End" in out[stop:].splitlines(),
+        check(stop >= 0 and reached_end(out[stop:]),
               "SIGTERM to mpirun: every rank stops cleanly (mpirun exit %s)\n%s" % (proc.returncode, out[-600:]))
         check(last[0] == last[1] and float(last[0]) < 100, "both ranks wrote the time they stopped at (%s)" % last)
         print("signalled: both ranks stopped at %s" % last[0])
