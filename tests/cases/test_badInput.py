@@ -334,6 +334,9 @@ def defects():
     add(Defect("particleGenDict: block outside the tank", G,
                lambda c: replace_line(c, GEN, "max     (0.053 0.1696)", "        max     (0.053 0.3);"),
                GEN, "max", ["column"]))
+    add(Defect("particleGenDict: fitBoxes not a switch", G,
+               lambda c: append(c, GEN, "fitBoxes maybe;\n"),
+               GEN, "fitBoxes", ["maybe", "switch"]))
     add(Defect("particleGenDict: unknown wall", G,
                lambda c: set_value(c, GEN, "walls", "(left middle bottom)"),
                GEN, "walls", ["middle"]))

@@ -2,7 +2,8 @@
 // in two or three dimensions (the vertical is the last axis: y in 2D, z in 3D):
 // a tank with walls of several layers of boundary particles on the faces the
 // case names (edges and corners filled), blocks of material (boxes, and in 3D
-// vertical cylinders) on a square or staggered lattice, an optional gate (a
+// vertical cylinders) on a square or staggered lattice (a box's lattice
+// stretched to fill it exactly with fitBoxes), an optional gate (a
 // plane normal to x), and a density that puts the material in hydrostatic
 // equilibrium under its own weight. Writes 0/ and constant/particleProperties,
 // and prints the case's summary.
@@ -154,6 +155,15 @@ int sites(scalar lo, scalar hi, scalar dx)
     return static_cast<int>(std::floor((hi - lo)/dx + 1e-9));
 }
 
+//- The number of particles along each axis that fits the box b on a lattice
+//- near the spacing dx: the nearest whole number to length/dx, at least one.
+Vector fittedCounts(const Block& b, scalar dx)
+{
+    Vector counts;
+    for (int d = 0; d < dim; ++d) counts[d] = std::max(1.0, std::round((b.max[d] - b.min[d])/dx));
+    return counts;
+}
+
 //- Call visit(x, index) at each site lo + (index + 1/2) dx of the box [lo, hi), the first axis fastest.
 void forEachSite(const Vector& lo, const Vector& hi, scalar dx, const std::function<void(const Vector&, const std::array<int, dim>&)>& visit)
 {
@@ -178,11 +188,12 @@ void forEachSite(const Vector& lo, const Vector& hi, scalar dx, const std::funct
 class Builder
 {
 public:
-    //- Add one particle.
-    void add(const Vector& x, const Vector& v, int type, int group)
+    //- Add one particle standing for the given volume.
+    void add(const Vector& x, const Vector& v, int type, int group, scalar volume)
     {
         const size_t i = set_.nReal();
         set_.resize(i + 1);
+        volume_.push_back(volume);
         set_.position[i] = x;
         set_.velocity[i] = v;
         set_.type[i] = type;
@@ -193,9 +204,14 @@ public:
     //- The particles.
     ParticleSet& set() { return set_; }
 
+    //- The volume particle i stands for.
+    scalar volume(size_t i) const { return volume_[i]; }
+
 private:
     //- The set.
     ParticleSet set_;
+    //- The volume each particle stands for.
+    std::vector<scalar> volume_;
 };
 
 } // namespace
@@ -214,7 +230,7 @@ int main(int argc, char** argv)
         {
             const auto caseDir = app.caseDir();
             const Dictionary dict = Dictionary::readFile(caseDir/"system/particleGenDict");
-            dict.checkKeys({"spacing", "lattice", "wallLayers", "tank", "walls", "wallGroups", "blocks", "gate"});
+            dict.checkKeys({"spacing", "lattice", "fitBoxes", "wallLayers", "tank", "walls", "wallGroups", "blocks", "gate"});
             const Dictionary physical = Dictionary::readFile(caseDir/"constant/physicalProperties");
             const TaitEquationOfState eos
             (
@@ -229,6 +245,8 @@ int main(int argc, char** argv)
 
             const scalar dx = dict.getBounded<double>("spacing", 1e-7, 10.0);
             const bool staggered = dict.getChoiceOrDefault("lattice", std::string("square"), {"square", "staggered"}) == "staggered";
+            // Whether each box's lattice is stretched to fill it exactly (its volume and mass as given).
+            const bool fitBoxes = dict.getOrDefault<bool>("fitBoxes", false);
             const int layers = dict.getOrDefaultBounded<int>("wallLayers", 3, 1, 20);
             Vector tankMin, tankMax;
             readBox(dict.subDict("tank"), tankMin, tankMax);
@@ -311,11 +329,18 @@ int main(int argc, char** argv)
                 {
                     for (int d = 0; d < dim; ++d) lo[d] = origin[d] + std::floor((b.min[d] - origin[d])/dx + 1e-9)*dx;
                 }
-                forEachSite(lo, hi, dx, [&](const Vector& site, const std::array<int, dim>& index)
+                // A fitted box holds a whole number of particles along each axis:
+                // the sites of a unit lattice of that many, scaled to the box.
+                const bool fitted = fitBoxes && !b.cylinder;
+                const Vector counts = fitted ? fittedCounts(b, dx) : Vector::Zero();
+                const Vector spacing = fitted ? Vector((b.max - b.min).cwiseQuotient(counts)) : Vector::Constant(dx);
+                const scalar volume = fitted ? spacing.prod() : std::pow(dx, dim);
+                forEachSite(fitted ? Vector::Zero() : lo, fitted ? counts : hi, fitted ? 1 : dx,
+                    [&](const Vector& site, const std::array<int, dim>& index)
                 {
-                    Vector x = site;
-                    if (staggered && index[vertical] % 2) x[0] += 0.5*dx;
-                    if (b.contains(x)) build.add(x, b.velocity, material, 0);
+                    Vector x = fitted ? Vector(b.min + site.cwiseProduct(spacing)) : site;
+                    if (staggered && index[vertical] % 2) x[0] += 0.5*spacing[0];
+                    if (b.contains(x)) build.add(x, b.velocity, material, 0, volume);
                 });
             }
             const size_t nMaterial = build.set().nReal();
@@ -338,7 +363,7 @@ int main(int argc, char** argv)
                     if (face)
                     {
                         const auto group = wallGroup.find(*face);
-                        build.add(x, Vector::Zero(), boundary, group == wallGroup.end() ? 1 : group->second);
+                        build.add(x, Vector::Zero(), boundary, group == wallGroup.end() ? 1 : group->second, std::pow(dx, dim));
                         return;
                     }
                 }
@@ -361,17 +386,16 @@ int main(int argc, char** argv)
                 hi[vertical] = top;
                 forEachSite(lo, hi, dx, [&](const Vector& x, const std::array<int, dim>&)
                 {
-                    build.add(x, Vector::Zero(), boundary, gateGroup);
+                    build.add(x, Vector::Zero(), boundary, gateGroup, std::pow(dx, dim));
                 });
             }
 
             ParticleSet& p = build.set();
-            const scalar volume = std::pow(dx, dim);
             for (size_t i = 0; i < p.nReal(); ++i)
             {
                 const scalar margin = p.type[i] == boundary ? (layers + 1)*dx : 0;
                 p.density[i] = hydrostaticDensity(p.position[i], margin);
-                p.mass[i] = p.density[i]*volume;
+                p.mass[i] = p.density[i]*build.volume(i);
             }
 
             const auto zero = caseDir/"0";
