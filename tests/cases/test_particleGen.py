@@ -5,9 +5,11 @@ only, 13 by 42 particles (0.052 by 0.168 m, 2.8 % of the area short); with
 fitBoxes yes it holds round(l0/dx) by round(h0/dx) particles, 13 by 42, on a
 lattice stretched to fill it: their cells tile the box edge to edge and
 their volumes m/rho add up to l0 h0 to round-off, and each carries the
-hydrostatic density of its depth."""
+hydrostatic density of its depth. particleGen's summary says how much of
+the box the particles fill (97.2 % and 100 %)."""
 
 import os
+import re
 
 from gsphcase import check, material, read_time, run, set_entry, temporary_case
 
@@ -20,14 +22,14 @@ def column(fit):
     set_entry(case, "system/particleGenDict", "spacing", "%g" % DX)
     with open(os.path.join(case, "system", "particleGenDict"), "a") as f:
         f.write("fitBoxes %s;\n" % fit)
-    run("particleGen", case)
+    log = run("particleGen", case)
     fields = read_time(case, "0")
-    return material(fields, "position"), material(fields, "mass"), material(fields, "density")
+    return log, material(fields, "position"), material(fields, "mass"), material(fields, "density")
 
 
 def main():
     for fit, (nx, ny), (lx, ly) in (("no", (13, 42), (13 * DX, 42 * DX)), ("yes", (13, 42), (L0, H0))):
-        pos, mass, rho = column(fit)
+        log, pos, mass, rho = column(fit)
         xs = sorted(set(round(p[0], 12) for p in pos))
         ys = sorted(set(round(p[1], 12) for p in pos))
         check(len(pos) == nx * ny and len(xs) == nx and len(ys) == ny,
@@ -41,6 +43,10 @@ def main():
         volume = sum(m / r for m, r in zip(mass, rho))
         check(abs(volume - lx * ly) < 1e-12 * lx * ly,
               "fitBoxes %s: the volumes m/rho add up to %.6g m^2 (%.6g)" % (fit, lx * ly, volume))
+        said = re.search(r"particles' volume: ([0-9.]+) % of the box's", log)
+        check(said and abs(float(said.group(1)) - 100 * lx * ly / (L0 * H0)) < 1e-3,
+              "fitBoxes %s: the summary gives the share of the box the particles fill (%.4f %%): %s"
+              % (fit, 100 * lx * ly / (L0 * H0), said.group(0) if said else "no line"))
         # Tait: p = rho0 c0^2/gamma ((rho/rho0)^gamma - 1) = rho0 g depth, the depth below the box's top.
         worst = max(abs(RHO0 * C0 ** 2 / GAMMA * ((r / RHO0) ** GAMMA - 1) - RHO0 * G * (H0 - p[1]))
                     for p, r in zip(pos, rho))

@@ -108,6 +108,9 @@ struct Block
 
     //- Height of the block.
     scalar height() const { return max[vertical] - min[vertical]; }
+
+    //- Volume of a box (an area in 2D).
+    scalar boxVolume() const { return (max - min).prod(); }
 };
 
 //- Read the min/max corners of a box entry, checking max > min.
@@ -321,6 +324,8 @@ int main(int argc, char** argv)
             // Material: boxes on a lattice from their lower corner (staggered: odd
             // rows shifted by dx/2 along x); cylinders on the tank's lattice.
             Builder build;
+            // The volume the first block's particles stand for, for the summary.
+            scalar columnVolume = 0;
             for (const auto& b : blocks)
             {
                 const Vector origin = b.cylinder ? tankMin : b.min;
@@ -340,7 +345,9 @@ int main(int argc, char** argv)
                 {
                     Vector x = fitted ? Vector(b.min + site.cwiseProduct(spacing)) : site;
                     if (staggered && index[vertical] % 2) x[0] += 0.5*spacing[0];
-                    if (b.contains(x)) build.add(x, b.velocity, material, 0, volume);
+                    if (!b.contains(x)) return;
+                    build.add(x, b.velocity, material, 0, volume);
+                    if (&b == &blocks.front()) columnVolume += volume;
                 });
             }
             const size_t nMaterial = build.set().nReal();
@@ -457,8 +464,14 @@ int main(int argc, char** argv)
                       << "    h0               : " << h0 << " m\n"
                       << (column.cylinder ? "    R0               : " : "    l0               : ") << l0 << " m\n"
                       << (column.cylinder ? "    a = h0/R0        : " : "    a = h0/l0        : ") << h0/l0 << "\n"
-                      << "    tau_c            : " << tauC << " s\n"
-                      << "Numerics\n"
+                      << "    tau_c            : " << tauC << " s\n";
+            if (!column.cylinder)
+            {
+                const scalar filled = columnVolume/column.boxVolume();
+                std::cout << "    particles' volume: " << 100*filled << " % of the box's"
+                          << (fitBoxes ? " (fitBoxes)" : filled < 1 - 1e-9 ? " (fitBoxes yes fills it)" : "") << "\n";
+            }
+            std::cout << "Numerics\n"
                       << "    recommended c0   : " << 10*speed << " m/s (10 sqrt(2 g h0)); set "
                       << eos.c0() << " m/s\n"
                       << "    expected first dt: " << courant*hFactor*dx/eos.c0()
