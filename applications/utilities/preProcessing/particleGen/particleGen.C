@@ -247,6 +247,8 @@ int main(int argc, char** argv)
             const scalar gNormal = -g[vertical];
 
             const scalar dx = dict.getBounded<double>("spacing", 1e-7, 10.0);
+            // The volume of one cell of the lattice (an area in 2D).
+            const scalar cellVolume = std::pow(dx, dim);
             const bool staggered = dict.getChoiceOrDefault("lattice", std::string("square"), {"square", "staggered"}) == "staggered";
             // Whether each box's lattice is stretched to fill it exactly (its volume and mass as given).
             const bool fitBoxes = dict.getOrDefault<bool>("fitBoxes", false);
@@ -324,7 +326,7 @@ int main(int argc, char** argv)
             // Material: boxes on a lattice from their lower corner (staggered: odd
             // rows shifted by dx/2 along x); cylinders on the tank's lattice.
             Builder build;
-            // The volume the first block's particles stand for, for the summary.
+            // The volume the first block's particles stand for (they are added first), for the summary.
             scalar columnVolume = 0;
             for (const auto& b : blocks)
             {
@@ -339,16 +341,15 @@ int main(int argc, char** argv)
                 const bool fitted = fitBoxes && !b.cylinder;
                 const Vector counts = fitted ? fittedCounts(b, dx) : Vector::Zero();
                 const Vector spacing = fitted ? Vector((b.max - b.min).cwiseQuotient(counts)) : Vector::Constant(dx);
-                const scalar volume = fitted ? spacing.prod() : std::pow(dx, dim);
+                const scalar volume = fitted ? spacing.prod() : cellVolume;
                 forEachSite(fitted ? Vector::Zero() : lo, fitted ? counts : hi, fitted ? 1 : dx,
                     [&](const Vector& site, const std::array<int, dim>& index)
                 {
                     Vector x = fitted ? Vector(b.min + site.cwiseProduct(spacing)) : site;
                     if (staggered && index[vertical] % 2) x[0] += 0.5*spacing[0];
-                    if (!b.contains(x)) return;
-                    build.add(x, b.velocity, material, 0, volume);
-                    if (&b == &blocks.front()) columnVolume += volume;
+                    if (b.contains(x)) build.add(x, b.velocity, material, 0, volume);
                 });
+                if (&b == &blocks.front()) columnVolume = build.set().nReal()*volume;
             }
             const size_t nMaterial = build.set().nReal();
 
@@ -370,7 +371,7 @@ int main(int argc, char** argv)
                     if (face)
                     {
                         const auto group = wallGroup.find(*face);
-                        build.add(x, Vector::Zero(), boundary, group == wallGroup.end() ? 1 : group->second, std::pow(dx, dim));
+                        build.add(x, Vector::Zero(), boundary, group == wallGroup.end() ? 1 : group->second, cellVolume);
                         return;
                     }
                 }
@@ -393,7 +394,7 @@ int main(int argc, char** argv)
                 hi[vertical] = top;
                 forEachSite(lo, hi, dx, [&](const Vector& x, const std::array<int, dim>&)
                 {
-                    build.add(x, Vector::Zero(), boundary, gateGroup, std::pow(dx, dim));
+                    build.add(x, Vector::Zero(), boundary, gateGroup, cellVolume);
                 });
             }
 
