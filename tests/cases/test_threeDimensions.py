@@ -6,18 +6,22 @@
 2. the 3D hydrostatic tank (tutorials/verification/hydrostaticTank3D) at rest
    after 1 s: the pressure at depth d is rho0 g d within 3 % (hydrostatics),
    the largest speed below 1 % of sqrt(g H), no particle leaves, the mass is
-   kept;
+   kept; channel3D's widthAveraged finds its surface across the width
+   0.3 m high (within 1 %) and reaching the far wall;
 3. the axisymmetric quarter column (two symmetry planes) is deterministic
    over thread counts and restarts bit for bit, and a run through the plane
    leaves no particle on the mirrored side."""
 
+import importlib.util
 import math
 import os
 import re
+import subprocess
 import sys
+from importlib.machinery import SourceFileLoader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import (case_folder, check, copy_case, hydrostatic_error, material, read_time,  # noqa: E402
+from gsphcase import (TUTORIALS, case_folder, check, copy_case, hydrostatic_error, material, read_time,  # noqa: E402
                       run, same_time_directory, set_entry, times)
 
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
@@ -72,6 +76,32 @@ def hydrostatic():
         check(worst < 0.03, "pressure within 3 %% of rho0 g d (worst %.4f)" % worst)
         check(sorted(material(read_time(case, "0"), "mass")) == sorted(material(fields, "mass")),
               "every particle keeps its mass")
+        width_averaged(case, depth, 0.4)
+
+
+def width_averaged(case, depth, length):
+    """channel3D's widthAveraged on the tank at rest: the surface across the width (the median of
+    the layers' tops) is depth high, and it and every layer reach the far wall (length); and its front
+    is interpolated between bin centres (a profile 0.05, 0.03, 0.01 m thick in bins of 0.01 m
+    falls through 0.02 m half-way between the centres at 0.025 and 0.035 m)."""
+    script = os.path.join(TUTORIALS, "granularDamBreak", "channel3D", "widthAveraged")
+    loader = SourceFileLoader("widthAveraged", script)
+    widthAveraged = importlib.util.module_from_spec(importlib.util.spec_from_loader("widthAveraged", loader))
+    loader.exec_module(widthAveraged)
+    front = widthAveraged.front([0.05, 0.05, 0.03, 0.01], 0.01, 0.02)
+    check(abs(front - 0.03) < 1e-12, "widthAveraged interpolates the front between bin centres (%.6g m)" % front)
+    with open(os.path.join(case, "system", "surfaceSampleDict"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object surfaceSampleDict; }\n"
+                "frontThickness 0.1;\n")
+    out = subprocess.run([sys.executable, script], cwd=case, capture_output=True, text=True, timeout=300)
+    check(out.returncode == 0, "widthAveraged runs on the 3D tank: " + out.stderr.strip())
+    text = open(os.path.join(case, "postProcessing", "widthAveraged.dat")).read()
+    height = float(re.search(r"^widthAveragedHeight (\S+)", text, re.MULTILINE).group(1))
+    fronts = [float(v) for v in re.findall(r"^(?:widthAveragedFront|layerFront \d+) (\S+)", text, re.MULTILINE)]
+    # The water is compressed by rho0 g depth / (rho0 c0^2) at the floor, under 1 %.
+    check(abs(height - depth) < 0.01 * depth, "the surface across the width at %.5g m against %g m" % (height, depth))
+    check(len(fronts) == 5 and all(abs(f - length) < 1e-9 for f in fronts),
+          "the layer reaches the far wall in the average and in every layer: %s" % fronts)
 
 
 def determinism_and_restart():
