@@ -5,7 +5,9 @@ Used by the tutorials' scripts and the case-level tests; a tutorial finds it
 in $GSPH_PROJECT_DIR/bin (etc/bashrc) or in the bin/ of its source tree:
     import gsphFields
     fields = gsphFields.read_time(case, gsphFields.times(case)[-1])
-    speeds = gsphFields.material(fields, "speed")"""
+    speeds = gsphFields.material(fields, "speed")
+and the front of a deposit sampled as tops in bins of one spacing
+(thickness_front, as surfaceSample's frontThickness measures it)."""
 
 import array
 import os
@@ -71,3 +73,15 @@ def read_time(case, name):
 def material(fields, name):
     """The values of field name for the material particles (type 0)."""
     return [v for v, t in zip(fields[name], fields["type"]) if t == 0]
+
+
+def thickness_front(heights, spacing, thickness):
+    """The farthest x where the profile of heights (bin b centred at (b + 1/2) spacing, linear
+    between bin centres) is thickness thick: the right edge of the last bin if it is, 0 if none is."""
+    for b in range(len(heights) - 1, -1, -1):
+        if heights[b] >= thickness:
+            if b + 1 < len(heights):
+                h0, h1 = heights[b], heights[b + 1]
+                return (b + 0.5 + (h0 - thickness) / (h0 - h1)) * spacing
+            return (b + 1) * spacing
+    return 0.0

@@ -12,17 +12,16 @@
    over thread counts and restarts bit for bit, and a run through the plane
    leaves no particle on the mirrored side."""
 
-import importlib.util
 import math
 import os
 import re
 import subprocess
 import sys
-from importlib.machinery import SourceFileLoader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import (TUTORIALS, case_folder, check, copy_case, hydrostatic_error, material, read_time,  # noqa: E402
                       run, same_time_directory, set_entry, times)
+from gsphFields import thickness_front  # noqa: E402
 
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 CONTROL = "system/controlDict"
@@ -81,15 +80,12 @@ def hydrostatic():
 
 def width_averaged(case, depth, length):
     """channel3D's widthAveraged on the tank at rest: the surface across the width (the median of
-    the layers' tops) is depth high, and it and every layer reach the far wall (length); and its front
-    is interpolated between bin centres (a profile 0.05, 0.03, 0.01 m thick in bins of 0.01 m
+    the layers' tops) is depth high, and it and every layer reach the far wall (length); and the
+    front it takes from gsphFields.thickness_front is interpolated between bin centres (a profile 0.05, 0.03, 0.01 m thick in bins of 0.01 m
     falls through 0.02 m half-way between the centres at 0.025 and 0.035 m)."""
     script = os.path.join(TUTORIALS, "granularDamBreak", "channel3D", "widthAveraged")
-    loader = SourceFileLoader("widthAveraged", script)
-    widthAveraged = importlib.util.module_from_spec(importlib.util.spec_from_loader("widthAveraged", loader))
-    loader.exec_module(widthAveraged)
-    front = widthAveraged.front([0.05, 0.05, 0.03, 0.01], 0.01, 0.02)
-    check(abs(front - 0.03) < 1e-12, "widthAveraged interpolates the front between bin centres (%.6g m)" % front)
+    front = thickness_front([0.05, 0.05, 0.03, 0.01], 0.01, 0.02)
+    check(abs(front - 0.03) < 1e-12, "the front is interpolated between bin centres (%.6g m)" % front)
     with open(os.path.join(case, "system", "surfaceSampleDict"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class dictionary; object surfaceSampleDict; }\n"
                 "frontThickness 0.1;\n")
