@@ -120,7 +120,8 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
     Vector* accOf = acceleration_.data();
     scalar* muMaxOf = muMax_.data();
     // Coulomb walls: each material particle's pressure force from them, that
-    // force weighted by their mu_w, and their colour gradient (the normal).
+    // force and colour gradient each weighted by their mu_w (the colour gives
+    // the normal: a frictionless wall beside a rough one does not tilt it).
     const scalar* coulombMu = friction.wallMu();
     if constexpr (CoulombWalls) friction.resetWallSums(nReal);
     Vector* wallForceOf = friction.wallForce();
@@ -198,13 +199,13 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
                     {
                         wallAcc += mj*f;
                         frictionAcc += (coulombMu[j]*mj)*f;
-                        colour += volumeOf[j]*gradW;
+                        colour += (coulombMu[j]*volumeOf[j])*gradW;
                     }
                     else
                     {
                         wallForceOf[j] -= mi*f;
                         wallFrictionOf[j] -= (muI*mi)*f;
-                        wallColourOf[j] -= volumeOf[i]*gradW;
+                        wallColourOf[j] -= (muI*volumeOf[i])*gradW;
                     }
                     acc += mj*f;
                     if (real) accOf[j] -= mi*f;

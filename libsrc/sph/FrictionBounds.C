@@ -54,7 +54,8 @@ void FrictionBounds::setWalls(const ParticleSet& particles)
     wallFriction_.reset(particles.nReal());
     forEachParticle(particles.nReal(), [&](size_t i)
     {
-        // The colour gradient sum_w V_w grad_i W points into the walls: n is
+        // The colour gradient sum_w mu_w V_w grad_i W points into the walls
+        // that hold (a frictionless one does not tilt it at a corner): n is
         // the wall normal into the material, N the push along it (none if it pulls).
         const scalar size = wallColour_[i].norm();
         if (type[i] != material || !(size > 0)) return;

@@ -57,10 +57,10 @@ def log_speeds(log):
     return out
 
 
-def mean_x_displacement(case):
+def mean_x_displacement(case, box=DEPTH):
     """Mean along-slope displacement of the material at each write, unwrapped across the
-    periodic box (a write moves a particle far less than half the box)."""
-    box = DEPTH  # the tutorial's tank is as long as the layer is deep
+    periodic box of length box (the tutorial's tank is as long as the layer is deep; a
+    write moves a particle far less than half the box)."""
     names = times(case)
     first = read_time(case, names[0])
     x0 = {i: p[0] for i, p, k in zip(first["id"], first["position"], first["type"]) if k == 0}

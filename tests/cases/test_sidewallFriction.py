@@ -13,7 +13,18 @@ falls at mu_w g H/W within 1 %. Later the layer, sliding over the floor's
 lattice of particles, starts to bounce (its mean pressure swings by 10 %) and
 to shear (the top row, at the pressure of half a spacing, is held by neither
 the walls nor its own yield stress), so the stop is checked to 5 % in
-distance and 10 % in time."""
+distance and 10 % in time.
+
+The same friction from real side walls: in 3D the walls are boundary
+particles, coulomb walls of mu_w = tan(24.8 deg) W = 0.044 m apart (11
+particles across at 4 mm), and a layer H = 0.04 m deep (10 rows) slides at U0
+over a frictionless floor (a coulomb wall of mu_w = 0), periodic along x. The
+walls push by the layer's pressure, whose mean is rho g H/2, so they hold it
+back by mu_w g H/W as the 2D model does: the mean speed falls at that rate
+within 2 % over the first quarter of the slide, the layer stops after
+U0^2/(2 a) within 5 % and never moves back. The floor, frictionless, must not
+tilt the normal that the side walls' push is taken along at the corners (it
+took 6.6 % off the friction when it did)."""
 
 import math
 import os
@@ -53,6 +64,46 @@ def channel(top, name, scheme, model):
     return case, log, deceleration, stop
 
 
+def real_walls(top):
+    """The layer in 3D between coulomb side walls of boundary particles, on a frictionless floor."""
+    dx, depth, width = 0.004, 0.04, 0.044
+    length = 6 * dx
+    deceleration = MU * G * depth / width
+    stop = U0 / deceleration
+    case = chute(top, "realWalls3D", 0.0, 5, "%.4f" % (1.5 * stop))
+    set_entry(case, "system/controlDict", "dimension", "3")
+    set_entry(case, "system/controlDict", "writeInterval", "%.6g" % (stop / 50))
+    set_entry(case, "constant/physicalProperties", "g", "(0 0 %g)" % -G)
+    with open(os.path.join(case, "system", "particleGenDict"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object particleGenDict; }\n"
+                "spacing %g;\nlattice square;\nwallLayers 3;\n"
+                "tank { min (0 0 0); max (%g %g %g); }\nwalls (bottom back front);\n"
+                "wallGroups { back 3; front 3; }\n"
+                "blocks { layer { min (0 0 0); max (%g %g %g); velocity (%g 0 0); } }\n"
+                % (dx, length, width, 1.5 * depth, length, width, depth, U0))
+    with open(os.path.join(case, "constant", "boundaryProperties"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object boundaryProperties; }\n"
+                "periodic { x (0 %g); }\n"
+                "boundaries { floor { group 1; motion fixed; wall coulomb; muW 0; }\n"
+                "             sideWalls { group 3; motion fixed; wall coulomb; thetaW 24.8; } }\n" % length)
+    run("particleGen", case)
+    run("granularSPHFoam", case)
+    speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
+    slope = fitted_slope([(t, u) for t, u in speeds if t <= 0.25 * stop])
+    stopped = next(t for t, u in speeds if u <= 1e-3 * U0)
+    moved = mean_x_displacement(case, length)[-1][1]
+    distance = U0 * U0 / (2 * deceleration)
+    print("3D walls: deceleration %.4f m/s^2 (mu_w g H/W %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
+          % (-slope, deceleration, stopped, stop, moved, distance))
+    check(abs(-slope - deceleration) < 0.02 * deceleration,
+          "3D walls: decelerate at mu_w g H/W within 2 % over the first quarter of the slide")
+    check(abs(moved - distance) < 0.05 * distance, "3D walls: the layer stops after U0^2/(2 a) within 5 %")
+    after = [u for t, u in speeds if t > stopped]
+    check(all(abs(u) < 0.01 * U0 for u in after),
+          "3D walls: the layer stays stopped, never moving back (|mean speed| below 1 %% of U0: %.2g)"
+          % max(abs(u) for u in after))
+
+
 def main():
     top = tempfile.mkdtemp(prefix="gsph_sidewalls_")
     for scheme in ("verlet", "predictorCorrector"):
@@ -79,6 +130,7 @@ def main():
     check("side walls" not in log, "none: plane strain, no side walls in the log")
     last = mean_speed(case, times(case)[-1])
     check(abs(last - U0) < 1e-3 * U0, "none: the layer keeps its speed %.5f m/s (U0 %.2f)" % (last, U0))
+    real_walls(top)
     shutil.rmtree(top, ignore_errors=True)
 
 
