@@ -41,7 +41,7 @@ public:
     //- The same force weighted by each wall's mu_w (the force pass adds to it).
     Vector* wallFrictionForce() { return wallFrictionForce_.data(); }
 
-    //- Colour gradient sum_w mu_w V_w grad W of the coulomb walls, weighted by their mu_w (the force pass adds to it).
+    //- Colour gradient sum_w mu_w V_w grad W of the coulomb walls (the force pass adds to it).
     Vector* wallColour() { return wallColour_.data(); }
 
     //- The side walls' bound 2 mu_w max(p, 0) / (rho W) of each real material particle (none without side walls).
