@@ -83,7 +83,9 @@ void SolverRun::checkState() const
           + show(case_.system->boundaries().domainMin()) + " - "
           + show(case_.system->boundaries().domainMax()) + " at time " + timeName(t_, 10)
           + ". Likely causes: walls too thin for the kernel support (use more layers), "
-            "a sound speed too low for the flow speed (raise c0), or an unstable step.";
+            "a sound speed too low for the flow speed (raise c0), or an unstable step "
+            "(lower maxCo; under verlet a density diffusion above delta 0.1 can grow between "
+            "the Euler steps: lower delta or eulerInterval, or use predictorCorrector).";
     }
     // Collective: a failure on one rank stops every rank with its message.
     Communicator::world().throwIfAnyFailed(reason, "time " + timeName(t_, 10));
