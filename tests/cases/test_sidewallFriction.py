@@ -36,7 +36,7 @@ from gsphcase import TUTORIALS, check, fail, fitted_slope, material, read_time, 
 
 CHUTE = os.path.join(TUTORIALS, "verification", "bagnoldChute")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from test_chuteExact import chute, mean_speed, mean_x_displacement  # noqa: E402
+from test_chuteExact import DEPTH, chute, mean_speed, mean_x_displacement  # noqa: E402
 
 G, H, W, U0 = 9.81, 0.02, 0.045, 0.5
 MU = math.tan(math.radians(24.8))
@@ -64,6 +64,20 @@ def channel(top, name, scheme, model):
     return case, log, deceleration, stop
 
 
+def slide(case, what, deceleration, stop, box):
+    """The slide of a run, measured and printed: the fitted deceleration over its first quarter,
+    the first write at rest, the mean distance slid (periodic box length box), the distance
+    U0^2/(2 a) it should slide, and the mean speeds written after it stopped."""
+    speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
+    slope = fitted_slope([(t, u) for t, u in speeds if t <= 0.25 * stop])
+    stopped = next(t for t, u in speeds if u <= 1e-3 * U0)
+    moved = mean_x_displacement(case, box)[-1][1]
+    distance = U0 * U0 / (2 * deceleration)
+    print("%s: deceleration %.4f m/s^2 (mu_w g H/W %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
+          % (what, -slope, deceleration, stopped, stop, moved, distance))
+    return slope, stopped, moved, distance, [u for t, u in speeds if t > stopped]
+
+
 def real_walls(top):
     """The layer in 3D between coulomb side walls of boundary particles, on a frictionless floor."""
     dx, depth, width = 0.004, 0.04, 0.044
@@ -88,17 +102,10 @@ def real_walls(top):
                 "             sideWalls { group 3; motion fixed; wall coulomb; thetaW 24.8; } }\n" % length)
     run("particleGen", case)
     run("granularSPHFoam", case)
-    speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
-    slope = fitted_slope([(t, u) for t, u in speeds if t <= 0.25 * stop])
-    stopped = next(t for t, u in speeds if u <= 1e-3 * U0)
-    moved = mean_x_displacement(case, length)[-1][1]
-    distance = U0 * U0 / (2 * deceleration)
-    print("3D walls: deceleration %.4f m/s^2 (mu_w g H/W %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
-          % (-slope, deceleration, stopped, stop, moved, distance))
+    slope, stopped, moved, distance, after = slide(case, "3D walls", deceleration, stop, length)
     check(abs(-slope - deceleration) < 0.02 * deceleration,
           "3D walls: decelerate at mu_w g H/W within 2 % over the first quarter of the slide")
     check(abs(moved - distance) < 0.05 * distance, "3D walls: the layer stops after U0^2/(2 a) within 5 %")
-    after = [u for t, u in speeds if t > stopped]
     check(all(abs(u) < 0.01 * U0 for u in after),
           "3D walls: the layer stays stopped, never moving back (|mean speed| below 1 %% of U0: %.2g)"
           % max(abs(u) for u in after))
@@ -109,20 +116,12 @@ def main():
     for scheme in ("verlet", "predictorCorrector"):
         case, log, deceleration, stop = channel(top, "channel_" + scheme, scheme, "coulomb")
         check("side walls coulomb 0.045 m apart" in log, "%s: the log names the side walls" % scheme)
-        distance = U0 * U0 / (2 * deceleration)
-        speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
-        sliding = [(t, u) for t, u in speeds if t <= 0.25 * stop]
-        slope = fitted_slope(sliding)
-        stopped = next(t for t, u in speeds if u <= 1e-3 * U0)
-        moved = mean_x_displacement(case)[-1][1]
-        print("%s: deceleration %.4f m/s^2 (mu_w g H/W %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
-              % (scheme, -slope, deceleration, stopped, stop, moved, distance))
+        slope, stopped, moved, distance, after = slide(case, scheme, deceleration, stop, DEPTH)
         check(abs(-slope - deceleration) < 0.01 * deceleration,
               "%s: decelerates at mu_w g H/W within 1 %% over the first quarter of the slide" % scheme)
         check(abs(moved - distance) < 0.05 * distance, "%s: stops after U0^2/(2 a) within 5 %%" % scheme)
         check(abs(stopped - stop) < 0.1 * stop, "%s: at rest at U0/a = %.4f s within 10 %% (%.4f s)"
               % (scheme, stop, stopped))
-        after = [u for t, u in speeds if t > stopped]
         check(all(abs(u) < 0.01 * U0 for u in after),
               "%s: stays stopped, never moving back (|mean speed| below 1 %% of U0: %.2g)"
               % (scheme, max(abs(u) for u in after)))
