@@ -119,13 +119,13 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
     scalar* drhoOf = densityRate_.data();
     Vector* accOf = acceleration_.data();
     scalar* muMaxOf = muMax_.data();
-    // Coulomb walls: each material particle's pressure force from them, that
-    // force and colour gradient each weighted by their mu_w (the colour gives
-    // the normal: a frictionless wall beside a rough one does not tilt it).
+    // Coulomb walls: each material particle's pressure force from each slot's
+    // walls (each group with friction) and that slot's colour gradient, at i slots + k.
     const scalar* coulombMu = friction.wallMu();
+    const int* wallSlot = friction.wallSlot();
+    const size_t slots = friction.slots();
     if constexpr (CoulombWalls) friction.resetWallSums(nReal);
     Vector* wallForceOf = friction.wallForce();
-    Vector* wallFrictionOf = friction.wallFrictionForce();
     Vector* wallColourOf = friction.wallColour();
 
     // Each pair once: i gets m_j f and j gets -m_i f for the momentum terms
@@ -144,11 +144,8 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
         scalar drho = 0;
         scalar muMax = 0;
         Vector acc = Vector::Zero();
-        Vector wallAcc = Vector::Zero();
-        Vector frictionAcc = Vector::Zero();
-        Vector colour = Vector::Zero();
         forEachPair(neighbours, x, radius2, i,
-            [=, &drho, &muMax, &acc, &wallAcc, &frictionAcc, &colour](int j, const Vector& rij, scalar r2)
+            [=, &drho, &muMax, &acc](int j, const Vector& rij, scalar r2)
         {
             const bool real = static_cast<size_t>(j) < nReal;
             const bool materialJ = type[j] == material;
@@ -192,20 +189,19 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
             if constexpr (CoulombWalls)
             {
                 // A coulomb wall pushes by its pressure alone; its friction is
-                // the integrator's (CoulombFriction), bounded by mu_w times this push.
+                // the integrator's (CoulombFriction), bounded by mu_w times the
+                // push of its slot (rows i and j written as accOf's are).
                 if (muI >= 0 || coulombMu[j] >= 0)
                 {
-                    if (materialI)
+                    if (materialI && wallSlot[j] >= 0)
                     {
-                        wallAcc += mj*f;
-                        frictionAcc += (coulombMu[j]*mj)*f;
-                        colour += (coulombMu[j]*volumeOf[j])*gradW;
+                        wallForceOf[i*slots + wallSlot[j]] += mj*f;
+                        wallColourOf[i*slots + wallSlot[j]] += volumeOf[j]*gradW;
                     }
-                    else
+                    else if (!materialI && wallSlot[i] >= 0)
                     {
-                        wallForceOf[j] -= mi*f;
-                        wallFrictionOf[j] -= (muI*mi)*f;
-                        wallColourOf[j] -= (muI*volumeOf[i])*gradW;
+                        wallForceOf[j*slots + wallSlot[i]] -= mi*f;
+                        wallColourOf[j*slots + wallSlot[i]] -= volumeOf[i]*gradW;
                     }
                     acc += mj*f;
                     if (real) accOf[j] -= mi*f;
@@ -247,12 +243,6 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
         drhoOf[i] += drho;
         muMaxOf[i] = std::max(muMaxOf[i], muMax);
         accOf[i] += acc;
-        if constexpr (CoulombWalls)
-        {
-            wallForceOf[i] += wallAcc;
-            wallFrictionOf[i] += frictionAcc;
-            wallColourOf[i] += colour;
-        }
     });
     // Extrapolated walls take their density from the material at every evaluation.
     const bool wallsExtrapolated = schemes_.extrapolateWallPressure;

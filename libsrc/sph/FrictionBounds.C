@@ -18,19 +18,33 @@ FrictionBounds::FrictionBounds(std::unique_ptr<SidewallFriction> sidewalls)
 void FrictionBounds::markWalls(const ParticleSet& particles, const BoundaryConditions& boundaries)
 {
     wallMu_.assign(particles.size(), -1);
+    wallSlot_.assign(particles.size(), -1);
+    // The groups with friction in order, so a slot keeps its group from rebuild to rebuild.
+    std::vector<int> groups;
     for (size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.type[i] != boundary) continue;
         const WallFriction& wall = boundaries.wallFriction(particles.group[i]);
-        if (wall.kind() == WallFriction::Kind::coulomb) wallMu_[i] = wall.mu();
+        if (wall.kind() != WallFriction::Kind::coulomb) continue;
+        wallMu_[i] = wall.mu();
+        if (wall.mu() > 0) groups.push_back(particles.group[i]);
     }
+    std::sort(groups.begin(), groups.end());
+    groups.erase(std::unique(groups.begin(), groups.end()), groups.end());
+    slotMu_.clear();
+    for (int g : groups) slotMu_.push_back(boundaries.wallFriction(g).mu());
+    for (size_t i = 0; i < particles.size(); ++i)
+    {
+        if (!(wallMu_[i] > 0)) continue;
+        wallSlot_[i] = static_cast<int>(std::lower_bound(groups.begin(), groups.end(), particles.group[i]) - groups.begin());
+    }
+    wallFriction_.resize(slotMu_.size());
 }
 
 void FrictionBounds::resetWallSums(size_t nReal)
 {
-    wallForce_.assign(nReal, Vector::Zero());
-    wallFrictionForce_.assign(nReal, Vector::Zero());
-    wallColour_.assign(nReal, Vector::Zero());
+    wallForce_.assign(nReal*slots(), Vector::Zero());
+    wallColour_.assign(nReal*slots(), Vector::Zero());
 }
 
 void FrictionBounds::setSidewalls(const ParticleSet& particles, const std::vector<scalar>& pressure)
@@ -51,19 +65,25 @@ void FrictionBounds::setSidewalls(const ParticleSet& particles, const std::vecto
 void FrictionBounds::setWalls(const ParticleSet& particles)
 {
     const int* type = particles.type.data();
-    wallFriction_.reset(particles.nReal());
+    const size_t nSlots = slots();
+    for (CoulombFriction& slot : wallFriction_) slot.reset(particles.nReal());
     forEachParticle(particles.nReal(), [&](size_t i)
     {
-        // The colour gradient sum_w mu_w V_w grad_i W points into the walls
-        // that hold (a frictionless one does not tilt it at a corner): n is
-        // the wall normal into the material, N the push along it (none if it pulls).
-        const scalar size = wallColour_[i].norm();
-        if (type[i] != material || !(size > 0)) return;
-        const Vector n = -wallColour_[i]/size;
-        const scalar push = wallForce_[i].dot(n);
-        if (push > 0) wallFriction_.set(i, std::max(wallFrictionForce_[i].dot(n), scalar(0)), n);
+        if (type[i] != material) return;
+        for (size_t k = 0; k < nSlots; ++k)
+        {
+            // The colour gradient sum_w V_w grad_i W of the slot's walls points
+            // into them: n is their normal into the material, N their push
+            // along it (none if they pull).
+            const Vector& colour = wallColour_[i*nSlots + k];
+            const scalar size = colour.norm();
+            if (!(size > 0)) continue;
+            const Vector n = -colour/size;
+            const scalar push = wallForce_[i*nSlots + k].dot(n);
+            if (push > 0) wallFriction_[k].set(i, slotMu_[k]*push, n);
+        }
     });
-    wallFriction_.finish();
+    for (CoulombFriction& slot : wallFriction_) slot.finish();
 }
 
 } // namespace gsph

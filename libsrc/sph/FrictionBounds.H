@@ -3,13 +3,17 @@
 // apply to each material particle's velocity (CoulombFriction), from the
 // side walls of a narrow channel (2 mu_w p / (rho W), SidewallFriction) and
 // from coulomb walls (mu_w times the push of the wall particles, summed by
-// the force pass into this pass's wall sums). A case with neither pays
-// nothing: no sums are made, no bound is set, any() is false.
+// the force pass into this pass's wall sums). Each boundary group of
+// coulomb walls with friction has its own sums, normal and bound (its slot):
+// where two such groups meet at a corner each holds by mu_w times its own
+// push, mu_1 |F_1| + mu_2 |F_2|, not by one bound along their mean normal.
+// A case with neither pays nothing: no sums are made, no bound is set, any() is false.
 
 #include "bodyForces/SidewallFriction.H"
 #include "core/Dimension.H"
 #include "sph/CoulombFriction.H"
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -26,40 +30,52 @@ public:
     //- Friction from the given side walls (null for plane strain) and the coulomb walls.
     explicit FrictionBounds(std::unique_ptr<SidewallFriction> sidewalls);
 
-    //- Note each coulomb wall particle's mu_w (halo included), after a neighbour rebuild.
+    //- Note each coulomb wall particle's mu_w and slot (halo included), after a neighbour rebuild.
     void markWalls(const ParticleSet& particles, const BoundaryConditions& boundaries);
 
     //- mu_w of each coulomb wall particle, -1 on every other (halo included).
     const scalar* wallMu() const { return wallMu_.data(); }
 
+    //- Slot of each coulomb wall particle's group, -1 on frictionless and other particles (halo included).
+    const int* wallSlot() const { return wallSlot_.data(); }
+
+    //- Number of slots: the boundary groups of coulomb walls with friction, in group order.
+    size_t slots() const { return slotMu_.size(); }
+
     //- Zero the coulomb walls' sums of nReal particles, before the force pass adds to them.
     void resetWallSums(size_t nReal);
 
-    //- Pressure force per unit mass from coulomb walls on each particle (the force pass adds to it).
+    //- Pressure force per unit mass from slot k's walls on particle i, at i slots() + k
+    //- (the force pass adds to it).
     Vector* wallForce() { return wallForce_.data(); }
 
-    //- The same force weighted by each wall's mu_w (the force pass adds to it).
-    Vector* wallFrictionForce() { return wallFrictionForce_.data(); }
-
-    //- Colour gradient sum_w mu_w V_w grad W of the coulomb walls (the force pass adds to it).
+    //- Colour gradient sum_w V_w grad W of slot k's walls at particle i, at i slots() + k
+    //- (the force pass adds to it).
     Vector* wallColour() { return wallColour_.data(); }
 
     //- The side walls' bound 2 mu_w max(p, 0) / (rho W) of each real material particle (none without side walls).
     void setSidewalls(const ParticleSet& particles, const std::vector<scalar>& pressure);
 
-    //- The coulomb walls' bound of each real material particle from the wall sums:
-    //- mu_w N along the wall normal n = -colour/|colour|, none where the wall pulls.
+    //- Each slot's bound of each real material particle from the wall sums: mu_w N
+    //- along the slot's wall normal n = -colour/|colour|, none where its walls pull.
     void setWalls(const ParticleSet& particles);
 
     //- True if some particle has a bound, at the state of the last set.
-    bool any() const { return sidewallFriction_.any() || wallFriction_.any(); }
+    bool any() const
+    {
+        return sidewallFriction_.any()
+            || std::any_of(wallFriction_.begin(), wallFriction_.end(), [](const CoulombFriction& f) { return f.any(); });
+    }
 
-    //- Apply both frictions of particle i over dt to its updated velocity v: each
-    //- stops a particle, never reverses it.
+    //- Apply the side walls' and every slot's friction of particle i over dt to its
+    //- updated velocity v: each stops a particle, never reverses it.
     void apply(Vector& v, size_t i, scalar dt) const
     {
         if (sidewallFriction_.any()) sidewallFriction_.apply(v, i, dt);
-        if (wallFriction_.any()) wallFriction_.apply(v, i, dt);
+        for (const CoulombFriction& slot : wallFriction_)
+        {
+            if (slot.any()) slot.apply(v, i, dt);
+        }
     }
 
     //- The side walls' model (null for plane strain).
@@ -68,24 +84,26 @@ public:
     //- The side walls' friction of each particle.
     const CoulombFriction& sidewallFriction() const { return sidewallFriction_; }
 
-    //- The coulomb walls' friction of each particle.
-    const CoulombFriction& wallFriction() const { return wallFriction_; }
+    //- The friction of slot k's coulomb walls on each particle.
+    const CoulombFriction& wallFriction(size_t k) const { return wallFriction_[k]; }
 
 private:
     //- The side walls' model (null for plane strain).
     std::unique_ptr<SidewallFriction> sidewalls_;
     //- mu_w of each coulomb wall particle, -1 elsewhere (halo included).
     std::vector<scalar> wallMu_;
-    //- Pressure force per unit mass on each particle from coulomb walls.
+    //- Slot of each coulomb wall particle with friction, -1 elsewhere (halo included).
+    std::vector<int> wallSlot_;
+    //- mu_w of each slot.
+    std::vector<scalar> slotMu_;
+    //- Pressure force per unit mass on each particle from each slot's walls.
     std::vector<Vector> wallForce_;
-    //- The same force weighted by each wall's mu_w.
-    std::vector<Vector> wallFrictionForce_;
-    //- Colour gradient of the coulomb walls at each particle, weighted by their mu_w.
+    //- Colour gradient of each slot's walls at each particle.
     std::vector<Vector> wallColour_;
     //- The side walls' friction on each particle.
     CoulombFriction sidewallFriction_;
-    //- The coulomb walls' friction on each particle.
-    CoulombFriction wallFriction_;
+    //- Each slot's friction on each particle.
+    std::vector<CoulombFriction> wallFriction_;
 };
 
 } // namespace gsph

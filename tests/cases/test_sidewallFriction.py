@@ -24,7 +24,18 @@ back by mu_w g H/W as the 2D model does: the mean speed falls at that rate
 within 2 % over the first quarter of the slide, the layer stops after
 U0^2/(2 a) within 5 % and never moves back. The floor, frictionless, must not
 tilt the normal that the side walls' push is taken along at the corners (it
-took 6.6 % off the friction when it did)."""
+took 6.6 % off the friction when it did).
+
+Two rough coulomb walls meeting at a corner: the same layer slides at 2 U0
+over a coulomb floor of mu_f = mu_w/2 (below mu_s, so the floor's shear
+mu_f p at the bottom does not yield the layer, and it slides as a block)
+between the same side walls. Each wall group holds by mu_w times its own push
+along its own normal, so the layer decelerates at g (mu_f + mu_w H/W) within
+2 % over the first quarter of the slide (with one normal for both it fell 7 %
+short: at the corner rows the bound was mu |F_1 + F_2|, not mu_1 |F_1| + mu_2
+|F_2|), and never moves back. Its last 0.3 m/s are slower (the floor stops
+the bottom rows first and the rows above shear over them), so it slides 5 %
+beyond v0^2/(2 a): the stop distance is checked on the frictionless floor only."""
 
 import math
 import os
@@ -64,27 +75,29 @@ def channel(top, name, scheme, model):
     return case, log, deceleration, stop
 
 
-def slide(case, what, deceleration, stop, box):
-    """The slide of a run, measured and printed: the fitted deceleration over its first quarter,
-    the first write at rest, the mean distance slid (periodic box length box), the distance
-    U0^2/(2 a) it should slide, and the mean speeds written after it stopped."""
+def slide(case, what, deceleration, stop, box, speed=U0):
+    """The slide of a run set moving at speed, measured and printed: the fitted deceleration over
+    its first quarter, the first write at rest, the mean distance slid (periodic box length box),
+    the distance speed^2/(2 a) it should slide, and the mean speeds written after it stopped."""
     speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
     slope = fitted_slope([(t, u) for t, u in speeds if t <= 0.25 * stop])
-    stopped = next(t for t, u in speeds if u <= 1e-3 * U0)
+    stopped = next(t for t, u in speeds if u <= 1e-3 * speed)
     moved = mean_x_displacement(case, box)[-1][1]
-    distance = U0 * U0 / (2 * deceleration)
-    print("%s: deceleration %.4f m/s^2 (mu_w g H/W %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
+    distance = speed * speed / (2 * deceleration)
+    print("%s: deceleration %.4f m/s^2 (expected %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"
           % (what, -slope, deceleration, stopped, stop, moved, distance))
     return slope, stopped, moved, distance, [u for t, u in speeds if t > stopped]
 
 
-def real_walls(top):
-    """The layer in 3D between coulomb side walls of boundary particles, on a frictionless floor."""
+def real_walls(top, name, floor_mu, speed):
+    """The layer in 3D, set sliding at speed between coulomb side walls of boundary particles
+    on a coulomb floor of friction floor_mu; its stop distance is checked on a frictionless
+    floor only (a rough floor stops the bottom rows first, and the last of the slide is slower)."""
     dx, depth, width = 0.004, 0.04, 0.044
     length = 6 * dx
-    deceleration = MU * G * depth / width
-    stop = U0 / deceleration
-    case = chute(top, "realWalls3D", 0.0, 5, "%.4f" % (1.5 * stop))
+    deceleration = G * (floor_mu + MU * depth / width)
+    stop = speed / deceleration
+    case = chute(top, name, 0.0, 5, "%.4f" % (1.5 * stop))
     set_entry(case, "system/controlDict", "dimension", "3")
     set_entry(case, "system/controlDict", "writeInterval", "%.6g" % (stop / 50))
     set_entry(case, "constant/physicalProperties", "g", "(0 0 %g)" % -G)
@@ -94,21 +107,22 @@ def real_walls(top):
                 "tank { min (0 0 0); max (%g %g %g); }\nwalls (bottom back front);\n"
                 "wallGroups { back 3; front 3; }\n"
                 "blocks { layer { min (0 0 0); max (%g %g %g); velocity (%g 0 0); } }\n"
-                % (dx, length, width, 1.5 * depth, length, width, depth, U0))
+                % (dx, length, width, 1.5 * depth, length, width, depth, speed))
     with open(os.path.join(case, "constant", "boundaryProperties"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class dictionary; object boundaryProperties; }\n"
                 "periodic { x (0 %g); }\n"
-                "boundaries { floor { group 1; motion fixed; wall coulomb; muW 0; }\n"
-                "             sideWalls { group 3; motion fixed; wall coulomb; thetaW 24.8; } }\n" % length)
+                "boundaries { floor { group 1; motion fixed; wall coulomb; muW %g; }\n"
+                "             sideWalls { group 3; motion fixed; wall coulomb; thetaW 24.8; } }\n" % (length, floor_mu))
     run("particleGen", case)
     run("granularSPHFoam", case)
-    slope, stopped, moved, distance, after = slide(case, "3D walls", deceleration, stop, length)
+    slope, stopped, moved, distance, after = slide(case, name, deceleration, stop, length, speed)
     check(abs(-slope - deceleration) < 0.02 * deceleration,
-          "3D walls: decelerate at mu_w g H/W within 2 % over the first quarter of the slide")
-    check(abs(moved - distance) < 0.05 * distance, "3D walls: the layer stops after U0^2/(2 a) within 5 %")
-    check(all(abs(u) < 0.01 * U0 for u in after),
-          "3D walls: the layer stays stopped, never moving back (|mean speed| below 1 %% of U0: %.2g)"
-          % max(abs(u) for u in after))
+          "%s: decelerate at g (mu_floor + mu_w H/W) within 2 %% over the first quarter of the slide" % name)
+    if floor_mu == 0:
+        check(abs(moved - distance) < 0.05 * distance, "%s: the layer stops after v0^2/(2 a) within 5 %%" % name)
+    check(all(abs(u) < 0.01 * speed for u in after),
+          "%s: the layer stays stopped, never moving back (|mean speed| below 1 %% of v0: %.2g)"
+          % (name, max(abs(u) for u in after)))
 
 
 def main():
@@ -129,7 +143,8 @@ def main():
     check("side walls" not in log, "none: plane strain, no side walls in the log")
     last = mean_speed(case, times(case)[-1])
     check(abs(last - U0) < 1e-3 * U0, "none: the layer keeps its speed %.5f m/s (U0 %.2f)" % (last, U0))
-    real_walls(top)
+    real_walls(top, "realWalls3D", 0.0, U0)
+    real_walls(top, "roughFloor3D", MU / 2, 2 * U0)
     shutil.rmtree(top, ignore_errors=True)
 
 

@@ -132,19 +132,19 @@ TEST(FrictionBounds, CoulombWallBoundIsMuTimesThePush)
 
     // A floor below particles 0 and 1: its colour gradient points down (into
     // the wall). It pushes particle 0 up with 5 m/s^2 and pulls particle 1 down.
+    ASSERT_EQ(friction.slots(), 1u);
+    EXPECT_EQ(friction.wallSlot()[3], 0);
     friction.resetWallSums(p.nReal());
     const Vector down = -Vector::Unit(gsph::dim - 1);
     friction.wallColour()[0] = 2*down;
     friction.wallForce()[0] = -5*down;
-    friction.wallFrictionForce()[0] = -0.3*5*down;
     friction.wallColour()[1] = 2*down;
     friction.wallForce()[1] = 5*down;
-    friction.wallFrictionForce()[1] = 0.3*5*down;
     friction.setWalls(p);
     ASSERT_TRUE(friction.any());
-    EXPECT_NEAR(friction.wallFriction().bound(0), 1.5, 1e-12);
-    EXPECT_EQ(friction.wallFriction().bound(1), 0) << "a wall that pulls holds nothing";
-    EXPECT_EQ(friction.wallFriction().bound(2), 0) << "no wall in reach";
+    EXPECT_NEAR(friction.wallFriction(0).bound(0), 1.5, 1e-12);
+    EXPECT_EQ(friction.wallFriction(0).bound(1), 0) << "a wall that pulls holds nothing";
+    EXPECT_EQ(friction.wallFriction(0).bound(2), 0) << "no wall in reach";
 
     // Along the wall the speed drops by dt mu_w N; across it nothing changes.
     const scalar dt = 0.1;
@@ -153,6 +153,67 @@ TEST(FrictionBounds, CoulombWallBoundIsMuTimesThePush)
     friction.apply(v, 0, dt);
     EXPECT_NEAR(v[0], 1 - dt*1.5, 1e-12);
     EXPECT_NEAR(v.dot(-down), 0.2, 1e-12);
+}
+
+TEST(FrictionBounds, CoulombWallsMeetingAtACornerEachHoldByTheirOwnPush)
+{
+    // Particle 3 a floor of mu 0.3 (group 1), particle 2 a side wall of mu 0.5
+    // (group 2), and a frictionless coulomb wall (group 3) that has no slot.
+    auto p = particles();
+    p.type[2] = gsph::boundary;
+    p.group[2] = 2;
+    p.resize(5);
+    p.position[4] = Vector::Zero();
+    p.velocity[4] = Vector::Zero();
+    p.density[4] = rho;
+    p.mass[4] = 1;
+    p.id[4] = 4;
+    p.type[4] = gsph::boundary;
+    p.group[4] = 3;
+    const gsph::BoundaryConditions corner
+    (
+        Dictionary::readString
+        (
+            "boundaries { floor { group 1; motion fixed; wall coulomb; muW 0.3; }\n"
+            "             side { group 2; motion fixed; wall coulomb; muW 0.5; }\n"
+            "             glass { group 3; motion fixed; wall coulomb; muW 0; } }\n",
+            "boundaryProperties"
+        ),
+        p
+    );
+    gsph::FrictionBounds friction(nullptr);
+    friction.markWalls(p, corner);
+    ASSERT_EQ(friction.slots(), 2u);
+    EXPECT_EQ(friction.wallSlot()[3], 0);
+    EXPECT_EQ(friction.wallSlot()[2], 1);
+    EXPECT_EQ(friction.wallSlot()[4], -1) << "a frictionless wall holds nothing and tilts no normal";
+    EXPECT_EQ(friction.wallMu()[4], 0);
+
+    // Particle 0 in the corner: the floor pushes it up by 4, the side wall
+    // (x = 0 side) along +x by 2, each along its own normal.
+    friction.resetWallSums(p.nReal());
+    const Vector up = Vector::Unit(gsph::dim - 1);
+    const Vector across = Vector::Unit(0);
+    const size_t slots = friction.slots();
+    friction.wallColour()[0*slots + 0] = -up;
+    friction.wallForce()[0*slots + 0] = 4*up;
+    friction.wallColour()[0*slots + 1] = -across;
+    friction.wallForce()[0*slots + 1] = 2*across;
+    friction.setWalls(p);
+    EXPECT_NEAR(friction.wallFriction(0).bound(0), 0.3*4, 1e-12);
+    EXPECT_NEAR(friction.wallFriction(1).bound(0), 0.5*2, 1e-12);
+
+    // In 3D, sliding along the corner's edge (y), the speed drops by
+    // dt (mu_1 N_1 + mu_2 N_2), the sum of both bounds.
+    if (gsph::dim == 3)
+    {
+        const scalar dt = 0.01;
+        Vector v = Vector::Unit(1);
+        friction.apply(v, 0, dt);
+        EXPECT_NEAR(v[1], 1 - dt*(0.3*4 + 0.5*2), 1e-12);
+        EXPECT_NEAR(v[0], 0, 1e-12);
+        EXPECT_NEAR(v[2], 0, 1e-12);
+    }
 }
 
 } // namespace
