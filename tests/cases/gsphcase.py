@@ -16,6 +16,7 @@ import tempfile
 ROOT = os.environ.get("GSPH_ROOT", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
 sys.path.insert(0, os.path.join(ROOT, "bin"))
 from gsphFields import material, read_field, read_time, times  # noqa: E402,F401
+import gsphDictionary  # noqa: E402
 BIN = os.environ.get("GSPH_BIN", os.path.join(ROOT, "platform", "bin"))
 TUTORIALS = os.path.join(ROOT, "tutorials")
 
@@ -98,17 +99,8 @@ def copy_case(case, top, label):
 
 
 def set_entry(case, relative, key, value):
-    """Replace (or append) the top-level or nested entry 'key value;' of a dictionary file."""
-    path = os.path.join(case, relative)
-    with open(path) as f:
-        text = f.read()
-    pattern = re.compile(r"^(\s*)" + re.escape(key) + r"(\s+)[^;]*;", re.MULTILINE)
-    if pattern.search(text):
-        text = pattern.sub(lambda m: m.group(1) + key + m.group(2) + value + ";", text, count=1)
-    else:
-        text += "\n%s %s;\n" % (key, value)
-    with open(path, "w") as f:
-        f.write(text)
+    """Replace (or append) the top-level or nested entry 'key value;' of the case's dictionary file relative."""
+    gsphDictionary.set_entry(os.path.join(case, relative), key, value)
 
 
 def run(app, case, *args, threads=1, expect=0, timeout=900):

@@ -3,12 +3,15 @@
      applications in bin/ (the 3D build in bin/3d/), the libraries and the
      package config in lib/, the
      headers in include/granularSPH/ and the environment file, RunFunctions,
-     CleanFunctions and the tutorials (without results) in share/granularSPH/;
+     CleanFunctions, the python modules and the tutorials (without results)
+     in share/granularSPH/;
   2. another CMake project (tests/installed) finds it with
      find_package(granularSPH), links granularSPH::granularSPH and runs;
   3. with the installed etc/bashrc sourced, a tutorial copied out of the
      installation runs from its Allrun (the installed applications, found on
-     PATH) and its Allclean leaves it as it was copied;
+     PATH) and its Allclean leaves it as it was copied; the aspect-ratio
+     sweep's sweepRun, copied out, sets a column up from the installed a3.2
+     tutorial with the installed dictionary module (gsphDictionary.py);
   4. cpack builds the .deb from the same rules: it holds the same files under
      /usr, declares its Debian dependencies (the shared libraries the
      binaries link, found by dpkg-shlibdeps, and gnuplot, python3 and the
@@ -58,7 +61,7 @@ def main():
                  "lib/cmake/granularSPH/granularSPHTargets.cmake", "include/granularSPH/sph/SphSystem.H",
                  "include/granularSPH/core/Dimension.H", "share/granularSPH/etc/bashrc",
                  "share/granularSPH/bin/RunFunctions", "share/granularSPH/bin/CleanFunctions",
-                 "share/granularSPH/bin/gsphFields.py",
+                 "share/granularSPH/bin/gsphFields.py", "share/granularSPH/bin/gsphDictionary.py",
                  "share/granularSPH/tutorials/granularDamBreak/a3.2/Allrun",
                  "share/granularSPH/tutorials/granularDamBreak/a3.2/reference/surfaceSample/deposit.dat"):
         check(os.path.exists(os.path.join(prefix, path)), "installed %s" % path)
@@ -94,6 +97,12 @@ def main():
     sh(". '%s' && ./Allclean" % bashrc, cwd=case, env=env)
     check(files_of(case) == files_of(pristine), "Allclean leaves the copied tutorial as it was copied")
     same_time_directory(pristine, case, "the cleaned tutorial")
+    # A setup script copied out with the installed environment finds the installed dictionary module.
+    sweep = os.path.join(run_dir, "sweep")
+    shutil.copytree(os.path.join(tutorials, "granularDamBreak", "aspectRatioSweep"), sweep)
+    sh(". '%s' && ./sweepRun column 2 planeStrain 0.004" % bashrc, cwd=sweep, env=env)
+    check("sidewallFriction none;" in open(os.path.join(sweep, "column", "constant", "sidewallProperties")).read(),
+          "a copied sweep's sweepRun sets a column up from the installed a3.2 tutorial and dictionary module")
 
     # 4. the .deb
     packages = os.path.join(top, "package")

@@ -1,0 +1,158 @@
+#!/usr/bin/env python3
+"""The tutorials' setup scripts and the dictionary module they share
+(bin/gsphDictionary.py), without running a solver:
+1. gsphDictionary reads an entry, a number, a list inside a named block
+   (comments ignored, a longer key of the same ending not taken for it),
+   replaces an entry keeping its indentation or appends it, replaces
+   exactly one match of a pattern; a missing key, block or pattern exits
+   non-zero naming the file and the key;
+2. the aspect-ratio sweep's sweepRun sets a column up from the a3.2
+   tutorial: spacing, fitBoxes, the column l0 x a l0 with l0 = max(0.05,
+   0.1/a), the tank 1.4 times Lube et al.'s runout long, c0 = 10 sqrt(2 g
+   h0) rounded up (at least 20), 15 tau_c of end time; channelW<width>
+   sets the side walls' width, planeStrain turns them off, an unknown model
+   is refused naming the valid ones, and no folder is made for it;
+3. the axisymmetric tutorial's columnRun sets R0 = max(0.03, 0.06/a), h0 =
+   a R0 and 12 tau_c;
+4. the chute's chuteRun sets gravity in the frame of the slope, the spacing
+   depth/across and the end time, and refuses an unknown setting before it
+   makes the folder."""
+
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import shutil
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from gsphcase import ROOT, TUTORIALS, check  # noqa: E402
+
+sys.path.insert(0, os.path.join(ROOT, "bin"))
+import gsphDictionary  # noqa: E402
+
+DICTIONARY = """FoamFile { version 2.0; format ascii; class dictionary; object testDict; }
+// spacing 9; a commented entry
+maxSpacing  7;
+spacing     0.004;  // the particle spacing
+tank
+{
+    min     (0 0 0);
+    max     (0.3 0.045 0.2);
+}
+"""
+
+
+def script(*args):
+    """Run a python script with args; return (exit code, output)."""
+    proc = subprocess.run([sys.executable] + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          env=dict(os.environ, GSPH_PROJECT_DIR=ROOT))
+    return proc.returncode, proc.stdout.decode(errors="replace")
+
+
+def dictionary_module(top):
+    path = os.path.join(top, "testDict")
+    with open(path, "w") as f:
+        f.write(DICTIONARY)
+    check(gsphDictionary.number(path, "spacing") == 0.004,
+          "entry: the value, not the commented one nor maxSpacing's")
+    check(gsphDictionary.vector(path, "max", within="tank") == [0.3, 0.045, 0.2], "vector: a list inside a block")
+    gsphDictionary.set_entry(path, "spacing", "0.002")
+    gsphDictionary.set_entry(path, "min", "(1 1 1)")
+    gsphDictionary.set_entry(path, "fitBoxes", "yes")
+    text = open(path).read()
+    check("spacing     0.002;" in text and "    min     (1 1 1);" in text and text.endswith("fitBoxes yes;\n"),
+          "set_entry: replaces keeping the layout and indentation, appends a new key")
+    check(gsphDictionary.entry(path, "maxSpacing") == "7", "set_entry: a longer key of the same ending is untouched")
+    gsphDictionary.edit(path, r"max\s+\(0\.3 ", "max     (0.5 ")
+    check(gsphDictionary.vector(path, "max", within="tank")[0] == 0.5, "edit: the one match replaced")
+    for call, name in (("number(%r, 'width')" % path, "width"), ("block(%r, 'walls')" % path, "walls"),
+                       ("edit(%r, 'nothing here', '')" % path, "nothing here")):
+        code, out = script("-c", "import sys; sys.path.insert(0, %r); import gsphDictionary; gsphDictionary.%s"
+                           % (os.path.join(ROOT, "bin"), call))
+        check(code != 0 and path in out and name in out,
+              "%s: exits %d naming the file and '%s' (%s)" % (call.split("(")[0], code, name, out.strip()))
+
+
+def sweep_run(top):
+    sweep = os.path.join(TUTORIALS, "granularDamBreak", "aspectRatioSweep", "sweepRun")
+    a, spacing = 7.0, 0.002
+    case = os.path.join(top, "sweep")
+    code, out = script(sweep, case, "%g" % a, "channelW0.09", "%g" % spacing)
+    check(code == 0, "sweepRun sets up a = 7, channelW0.09, 2 mm (%s)" % out.strip())
+    gen = os.path.join(case, "system", "particleGenDict")
+    l0 = max(0.05, 0.1 / a)
+    h0 = a * l0
+    lube = 1.9 * a ** (2.0 / 3.0)
+    check(gsphDictionary.number(gen, "spacing") == spacing and gsphDictionary.entry(gen, "fitBoxes") == "yes",
+          "sweepRun: the spacing and fitBoxes")
+    tank = gsphDictionary.vector(gen, "max", within="tank")
+    check(abs(tank[0] - 1.4 * l0 * (1 + lube)) <= 0.01 + 1e-9 and tank[1] >= h0 + 0.03,
+          "sweepRun: the tank %.3f m long (1.4 (1 + Lube's %.3f) l0 = %.3f m) and %.3f m high (column %.3f m)"
+          % (tank[0], lube, 1.4 * l0 * (1 + lube), tank[1], h0))
+    column = gsphDictionary.text(gen)
+    check(("max     (%g %g);" % (l0, h0)) in column, "sweepRun: the column l0 = %g by h0 = %g m" % (l0, h0))
+    physical = os.path.join(case, "constant", "physicalProperties")
+    c0 = gsphDictionary.number(physical, "c0")
+    check(c0 == max(20.0, math.ceil(10 * math.sqrt(2 * 9.81 * h0))), "sweepRun: c0 = %g m/s" % c0)
+    end = gsphDictionary.number(os.path.join(case, "system", "controlDict"), "endTime")
+    check(abs(end - 15 * math.sqrt(h0 / 9.81)) < 1e-5, "sweepRun: endTime 15 tau_c (%g s)" % end)
+    walls = os.path.join(case, "constant", "sidewallProperties")
+    check(gsphDictionary.entry(walls, "sidewallFriction") == "coulomb"
+          and gsphDictionary.number(walls, "width", within="coulombCoeffs") == 0.09,
+          "sweepRun: channelW0.09 keeps the coulomb side walls, 0.09 m apart")
+    plane = os.path.join(top, "plane")
+    code, out = script(sweep, plane, "1.2", "planeStrain", "0.004")
+    check(code == 0 and gsphDictionary.entry(os.path.join(plane, "constant", "sidewallProperties"),
+                                             "sidewallFriction") == "none",
+          "sweepRun: planeStrain turns the side walls off")
+    bad = os.path.join(top, "bad")
+    code, out = script(sweep, bad, "1.2", "channels", "0.004")
+    check(code != 0 and "channel" in out and "planeStrain" in out and not os.path.exists(bad),
+          "sweepRun: an unknown model is refused naming the valid ones, no folder made (%s)" % out.strip())
+
+
+def column_run(top):
+    column = os.path.join(TUTORIALS, "granularDamBreak", "axisymmetricColumn", "columnRun")
+    a = 4.0
+    case = os.path.join(top, "column")
+    code, out = script(column, case, "%g" % a)
+    check(code == 0, "columnRun sets up a = 4 (%s)" % out.strip())
+    r0 = max(0.03, 0.06 / a)
+    h0 = a * r0
+    gen = os.path.join(case, "system", "particleGenDict")
+    check(gsphDictionary.text(gen).count("radius  %g;" % r0) == 1 and ("height  %g;" % h0) in gsphDictionary.text(gen),
+          "columnRun: R0 = %g m, h0 = %g m" % (r0, h0))
+    end = gsphDictionary.number(os.path.join(case, "system", "controlDict"), "endTime")
+    check(abs(end - 12 * math.sqrt(h0 / 9.81)) < 1e-5, "columnRun: endTime 12 tau_c (%g s)" % end)
+
+
+def chute_run(top):
+    chute = os.path.join(TUTORIALS, "verification", "bagnoldChute", "chuteRun")
+    case = os.path.join(top, "chute")
+    code, out = script(chute, case, "23", "10", "endTime", "4")
+    check(code == 0, "chuteRun sets up 23 deg, 10 across (%s)" % out.strip())
+    g = gsphDictionary.vector(os.path.join(case, "constant", "physicalProperties"), "g")
+    theta = math.radians(23)
+    check(abs(g[0] - 9.81 * math.sin(theta)) < 1e-5 and abs(g[1] + 9.81 * math.cos(theta)) < 1e-5,
+          "chuteRun: gravity in the frame of the slope (%g %g)" % tuple(g))
+    spacing = gsphDictionary.number(os.path.join(case, "system", "particleGenDict"), "spacing")
+    check(abs(spacing - 0.002) < 1e-9, "chuteRun: the spacing 0.02 m / 10 (%g)" % spacing)
+    check(gsphDictionary.number(os.path.join(case, "system", "controlDict"), "endTime") == 4, "chuteRun: endTime 4")
+    refused = os.path.join(top, "chute2")
+    code, out = script(chute, refused, "23", "10", "slope", "4")
+    check(code != 0 and "slope" in out and "endTime" in out and not os.path.exists(refused),
+          "chuteRun: an unknown setting is refused naming the valid ones, no folder made (%s)" % out.strip())
+
+
+def main():
+    top = tempfile.mkdtemp(prefix="gsph_setup_")
+    dictionary_module(top)
+    sweep_run(top)
+    column_run(top)
+    chute_run(top)
+    shutil.rmtree(top, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
