@@ -1,8 +1,10 @@
 """Reading and editing granularSPH's dictionary files (the OpenFOAM-style
 'key value;' and 'name { ... }' entries of system/ and constant/) from the
 tutorials' and tests' python scripts, so that each script does not carry
-its own patterns. Every failure exits naming the script, the file and the
-key or pattern."""
+its own patterns. An entry is a key that starts a statement (a line, or
+follows ';', '{' or '}'), so a word inside another entry's value is never
+taken for a key; comments (// and /* */) are never read. Every failure exits
+naming the script, the file and the key, block or pattern."""
 
 import os
 import re
@@ -14,22 +16,68 @@ def _fail(message):
     sys.exit("%s: %s" % (os.path.basename(sys.argv[0]) or "python", message))
 
 
-def text(path):
-    """The dictionary at path with its // comments removed."""
+def _read(path):
+    """The file at path as it is."""
     try:
         with open(path) as f:
-            return re.sub(r"//[^\n]*", "", f.read())
+            return f.read()
     except OSError as e:
         _fail("cannot read %s (%s)" % (path, e.strerror))
 
 
-def entry(path, key, within=None):
-    """The value of the first 'key value;' in the dictionary at path (inside the
-    block named within, if given), as a string."""
-    body = block(path, within) if within else text(path)
-    m = re.search(r"(?<![\w.])" + re.escape(key) + r"\s+([^;{}]*?)\s*;", body)
+def _write(path, content):
+    """Write content to the file at path."""
+    try:
+        with open(path, "w") as f:
+            f.write(content)
+    except OSError as e:
+        _fail("cannot write %s (%s)" % (path, e.strerror))
+
+
+def _blank_comments(content):
+    """content with every comment replaced by spaces (newlines kept): the same
+    length, so a match in it is at the same place in content."""
+    return re.sub(r"//[^\n]*|/\*.*?\*/", lambda m: re.sub(r"[^\n]", " ", m.group(0)), content, flags=re.DOTALL)
+
+
+def _statement(key):
+    """The pattern of key starting a statement (a line, or after ';', '{' or '}')."""
+    return r"(?:^|(?<=[;{}]))\s*" + re.escape(key)
+
+
+def _block_span(code, name, path):
+    """(start, end) of the body between the braces of the first block 'name { ... }' in code
+    (nested blocks included)."""
+    m = re.search(_statement(name) + r"\s*\{", code, re.MULTILINE)
     if not m:
-        _fail("%s: no entry '%s'%s" % (path, key, " in %s" % within if within else ""))
+        _fail("%s: no block '%s'" % (path, name))
+    depth = 0
+    for k in range(m.end() - 1, len(code)):
+        depth += {"{": 1, "}": -1}.get(code[k], 0)
+        if depth == 0:
+            return m.end(), k
+    _fail("%s: block '%s' is not closed" % (path, name))
+
+
+def text(path):
+    """The dictionary at path with its comments blanked out."""
+    return _blank_comments(_read(path))
+
+
+def block(path, name):
+    """The text between the braces of the first block 'name { ... }' of the dictionary at path."""
+    code = text(path)
+    start, end = _block_span(code, name, path)
+    return code[start:end]
+
+
+def entry(path, key, within=None):
+    """The value of the first entry 'key value;' of the dictionary at path, nested ones
+    included (inside the first block named within, if given), as a string."""
+    body = block(path, within) if within else text(path)
+    m = re.search(_statement(key) + r"\s+([^;{}]*?)\s*;", body, re.MULTILINE)
+    if not m:
+        _fail("%s: no entry '%s'%s" % (path, key, " in block '%s'" % within if within else ""))
     return m.group(1)
 
 
@@ -52,35 +100,22 @@ def vector(path, key, within=None):
         _fail("%s: entry '%s' is '%s', not a list of numbers" % (path, key, value))
 
 
-def block(path, name):
-    """The text between the braces of the first block 'name { ... }' (without nested blocks)."""
-    m = re.search(r"(?<![\w.])" + re.escape(name) + r"\s*\{([^{}]*)\}", text(path))
-    if not m:
-        _fail("%s: no block '%s'" % (path, name))
-    return m.group(1)
-
-
 def set_entry(path, key, value):
-    """Replace the value of the first entry 'key ...;' that starts a line of the
-    dictionary at path, keeping its indentation, or append 'key value;'."""
-    with open(path) as f:
-        content = f.read()
-    pattern = re.compile(r"^(\s*)" + re.escape(key) + r"(\s+)[^;]*;", re.MULTILINE)
-    if pattern.search(content):
-        content = pattern.sub(lambda m: m.group(1) + key + m.group(2) + value + ";", content, count=1)
+    """Replace the value of the first entry 'key ...;' of the dictionary at path (as entry
+    finds it, keeping the layout around it), or append 'key value;' if it has none."""
+    content = _read(path)
+    m = re.search(_statement(key) + r"\s+([^;{}]*);", _blank_comments(content), re.MULTILINE)
+    if m:
+        content = content[:m.start(1)] + value + content[m.end(1):]
     else:
         content += "\n%s %s;\n" % (key, value)
-    with open(path, "w") as f:
-        f.write(content)
+    _write(path, content)
 
 
 def edit(path, pattern, replacement):
     """Replace the one match of the regular expression pattern (multiline, dot
     matching newlines) in the file at path; exit if there is none."""
-    with open(path) as f:
-        content = f.read()
-    new, count = re.subn(pattern, replacement, content, count=1, flags=re.MULTILINE | re.DOTALL)
+    new, count = re.subn(pattern, replacement, _read(path), count=1, flags=re.MULTILINE | re.DOTALL)
     if count != 1:
         _fail("%r not found in %s" % (pattern, path))
-    with open(path, "w") as f:
-        f.write(new)
+    _write(path, new)

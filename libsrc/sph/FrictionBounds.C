@@ -19,7 +19,9 @@ void FrictionBounds::markWalls(const ParticleSet& particles, const BoundaryCondi
 {
     wallMu_.assign(particles.size(), -1);
     wallSlot_.assign(particles.size(), -1);
-    // The groups with friction in order, so a slot keeps its group from rebuild to rebuild.
+    // The groups with friction that this set holds (halo included), in group
+    // order; the slots may renumber at a rebuild, as nothing carries over
+    // between evaluations.
     std::vector<int> groups;
     for (size_t i = 0; i < particles.size(); ++i)
     {
@@ -27,7 +29,10 @@ void FrictionBounds::markWalls(const ParticleSet& particles, const BoundaryCondi
         const WallFriction& wall = boundaries.wallFriction(particles.group[i]);
         if (wall.kind() != WallFriction::Kind::coulomb) continue;
         wallMu_[i] = wall.mu();
-        if (wall.mu() > 0) groups.push_back(particles.group[i]);
+        if (wall.mu() > 0 && (groups.empty() || groups.back() != particles.group[i]))
+        {
+            groups.push_back(particles.group[i]);
+        }
     }
     std::sort(groups.begin(), groups.end());
     groups.erase(std::unique(groups.begin(), groups.end()), groups.end());

@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """The tutorials' setup scripts and the dictionary module they share
 (bin/gsphDictionary.py), without running a solver:
-1. gsphDictionary reads an entry, a number, a list inside a named block
-   (comments ignored, a longer key of the same ending not taken for it),
-   replaces an entry keeping its indentation or appends it, replaces
-   exactly one match of a pattern; a missing key, block or pattern exits
-   non-zero naming the file and the key;
+1. gsphDictionary reads an entry, a number, a list inside a named block and
+   inside a block within a block (comments ignored; neither a longer key of
+   the same ending nor the same word in another entry's value taken for
+   it), replaces an entry keeping its indentation and comments (an inline
+   one too) or appends it, replaces exactly one match of a pattern; a
+   missing key, block or pattern exits non-zero naming the file and the key;
 2. the aspect-ratio sweep's sweepRun sets a column up from the a3.2
    tutorial: spacing, fitBoxes, the column l0 x a l0 with l0 = max(0.05,
    0.1/a), the tank 1.4 times Lube et al.'s runout long, c0 = 10 sqrt(2 g
@@ -33,13 +34,22 @@ import gsphDictionary  # noqa: E402
 
 DICTIONARY = """FoamFile { version 2.0; format ascii; class dictionary; object testDict; }
 // spacing 9; a commented entry
-maxSpacing  7;
+/* spacing 8;
+   a commented block */
+maxspacing  7;
+walls       (left right back front bottom);
+wallGroups  { back 3; front 3; }
 spacing     0.004;  // the particle spacing
 tank
 {
     min     (0 0 0);
     max     (0.3 0.045 0.2);
 }
+blocks
+{
+    column { min (0 0 0); max (0.053 0.045 0.1696); }
+}
+boundaries { floor { group 1; motion fixed; wall coulomb; muW 0.3; } }
 """
 
 
@@ -55,15 +65,21 @@ def dictionary_module(top):
     with open(path, "w") as f:
         f.write(DICTIONARY)
     check(gsphDictionary.number(path, "spacing") == 0.004,
-          "entry: the value, not the commented one nor maxSpacing's")
+          "entry: the value, not a commented one nor maxspacing's")
+    check(gsphDictionary.number(path, "back") == 3, "entry: a key, not the same word in another entry's value")
     check(gsphDictionary.vector(path, "max", within="tank") == [0.3, 0.045, 0.2], "vector: a list inside a block")
+    check(gsphDictionary.vector(path, "max", within="blocks") == [0.053, 0.045, 0.1696],
+          "vector: a list inside a block inside a block")
     gsphDictionary.set_entry(path, "spacing", "0.002")
     gsphDictionary.set_entry(path, "min", "(1 1 1)")
+    gsphDictionary.set_entry(path, "muW", "0.5")
     gsphDictionary.set_entry(path, "fitBoxes", "yes")
     text = open(path).read()
-    check("spacing     0.002;" in text and "    min     (1 1 1);" in text and text.endswith("fitBoxes yes;\n"),
-          "set_entry: replaces keeping the layout and indentation, appends a new key")
-    check(gsphDictionary.entry(path, "maxSpacing") == "7", "set_entry: a longer key of the same ending is untouched")
+    check("spacing     0.002;  // the particle spacing" in text and "    min     (1 1 1);" in text
+          and "wall coulomb; muW 0.5; }" in text and text.endswith("fitBoxes yes;\n"),
+          "set_entry: replaces keeping the layout, indentation and comments, inline entries too, appends a new key")
+    check(gsphDictionary.entry(path, "maxspacing") == "7" and "// spacing 9;" in text and "/* spacing 8;" in text,
+          "set_entry: a longer key of the same ending and the commented entries are untouched")
     gsphDictionary.edit(path, r"max\s+\(0\.3 ", "max     (0.5 ")
     check(gsphDictionary.vector(path, "max", within="tank")[0] == 0.5, "edit: the one match replaced")
     for call, name in (("number(%r, 'width')" % path, "width"), ("block(%r, 'walls')" % path, "walls"),
@@ -87,8 +103,9 @@ def sweep_run(top):
     check(gsphDictionary.number(gen, "spacing") == spacing and gsphDictionary.entry(gen, "fitBoxes") == "yes",
           "sweepRun: the spacing and fitBoxes")
     tank = gsphDictionary.vector(gen, "max", within="tank")
-    check(abs(tank[0] - 1.4 * l0 * (1 + lube)) <= 0.01 + 1e-9 and tank[1] >= h0 + 0.03,
-          "sweepRun: the tank %.3f m long (1.4 (1 + Lube's %.3f) l0 = %.3f m) and %.3f m high (column %.3f m)"
+    check(0 <= tank[0] - 1.4 * l0 * (1 + lube) < 0.02 + 1e-9 and tank[1] >= h0 + 0.03,
+          "sweepRun: the tank %.3f m long (1.4 (1 + Lube's %.3f) l0 = %.3f m, rounded up to 0.02 m) and %.3f m "
+          "high (column %.3f m)"
           % (tank[0], lube, 1.4 * l0 * (1 + lube), tank[1], h0))
     column = gsphDictionary.text(gen)
     check(("max     (%g %g);" % (l0, h0)) in column, "sweepRun: the column l0 = %g by h0 = %g m" % (l0, h0))

@@ -43,9 +43,8 @@ import sys
 import tempfile
 import shutil
 
-from gsphcase import TUTORIALS, check, fail, fitted_slope, material, read_time, run, set_entry, times
+from gsphcase import check, fail, fitted_slope, run, set_entry, times
 
-CHUTE = os.path.join(TUTORIALS, "verification", "bagnoldChute")
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from test_chuteExact import DEPTH, chute, mean_speed, mean_x_displacement  # noqa: E402
 
@@ -81,7 +80,8 @@ def slide(case, what, deceleration, stop, box, speed=U0):
     the distance speed^2/(2 a) it should slide, and the mean speeds written after it stopped."""
     speeds = [(float(n), mean_speed(case, n)) for n in times(case)]
     slope = fitted_slope([(t, u) for t, u in speeds if t <= 0.25 * stop])
-    stopped = next(t for t, u in speeds if u <= 1e-3 * speed)
+    stopped = next((t for t, u in speeds if u <= 1e-3 * speed), None)
+    check(stopped is not None, "%s: at rest (mean speed below 0.1 %% of v0) by the end, %.4f s" % (what, speeds[-1][0]))
     moved = mean_x_displacement(case, box)[-1][1]
     distance = speed * speed / (2 * deceleration)
     print("%s: deceleration %.4f m/s^2 (expected %.4f), stopped by %.4f s (%.4f), slid %.5f m (%.5f)"

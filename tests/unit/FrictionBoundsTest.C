@@ -3,8 +3,11 @@
 // bound is 2 mu_w p / (rho W) on material particles only, none under
 // tension, in every direction of the plane; a coulomb wall's bound is mu_w
 // times the wall's push along the normal into the material, none where the
-// wall pulls, and it takes only the velocity along the wall. Applied, each
-// bound stops a slow particle and slows a fast one along its own direction.
+// wall pulls, and it takes only the velocity along the wall. Two coulomb
+// wall groups meeting at a corner each get a slot with their own bound
+// mu_w N along their own normal (a frictionless one none), and in 3D a
+// particle sliding along the corner's edge loses the sum of both. Applied,
+// each bound stops a slow particle and slows a fast one along its own direction.
 // The 3D build runs the coulomb-wall tests (side walls are a plane model).
 
 #include "boundaries/BoundaryConditions.H"

@@ -19,10 +19,11 @@ import math
 import os
 import sys
 
-# The field reader: through the environment (etc/bashrc) wherever the tutorial
-# was copied, or from the source tree it sits in.
+# The field and dictionary readers: through the environment (etc/bashrc)
+# wherever the tutorial was copied, or from the source tree it sits in.
 sys.path.insert(0, os.path.join(os.environ.get("GSPH_PROJECT_DIR", os.path.join(
     os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")), "bin"))
+from gsphDictionary import number, vector  # noqa: E402
 from gsphFields import read_time, times, material  # noqa: E402
 
 MU_S, MU_2 = math.tan(math.radians(20.9)), math.tan(math.radians(32.76))
@@ -42,18 +43,12 @@ def profile(theta, depth):
 
 def depth_of(case):
     """Layer depth: the material block's height in system/particleGenDict."""
-    text = open(os.path.join(case, "system", "particleGenDict")).read()
-    block = text[text.index("blocks"):]
-    return float(block[block.index("max") + 3:].split("(")[1].split(")")[0].split()[1])
+    return vector(os.path.join(case, "system", "particleGenDict"), "max", within="blocks")[1]
 
 
 def spacing_of(case):
     """The particle spacing in constant/particleProperties."""
-    for line in open(os.path.join(case, "constant", "particleProperties")):
-        words = line.replace(";", " ").split()
-        if words[:1] == ["spacing"]:
-            return float(words[1])
-    raise ValueError("no spacing in %s/constant/particleProperties" % case)
+    return number(os.path.join(case, "constant", "particleProperties"), "spacing")
 
 
 def l2_error(case, theta, name=None):
