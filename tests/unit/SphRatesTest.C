@@ -6,7 +6,9 @@
 // over all particles, with the analytic kernel. The library visits each pair
 // once through the cell slices; the sums must agree to the kernel table's
 // interpolation error, on a disordered mixture of material and wall
-// particles, on 1 and 2 threads (bit for bit between them).
+// particles, on 1 and 2 threads (bit for bit between them). So must the
+// coulomb walls' friction bounds, summed per wall group (floor and left wall
+// each their own), with the walls' pressure push along each group's normal.
 
 #include "boundaries/BoundaryConditions.H"
 #include "equationOfState/TaitEquationOfState.H"
@@ -15,6 +17,7 @@
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 #include "rheology/Rheology.H"
+#include "sph/FrictionBounds.H"
 #include "sph/SphSchemes.H"
 #include "sph/SphSystem.H"
 #include "stressTreatment/StressTreatment.H"
@@ -24,6 +27,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -297,6 +301,122 @@ TEST(SphRates, StrainRateMatchesDirectSums)
             EXPECT_NEAR(one.at(id), g, 1e-5*scale) << "particle " << id << (extrapolated ? ", extrapolated walls" : "");
             EXPECT_EQ(one.at(id), two.at(id)) << "particle " << id;
         }
+    }
+}
+
+//- The coulomb walls' friction bound of each material particle by id, per slot,
+//  from the library on the given number of threads: the mixture's floor (the
+//  bottom three rows, group 1, mu 0.3) and left wall (the left three columns
+//  above it, group 2, mu 0.5) are coulomb walls of their own groups.
+std::map<int, std::vector<scalar>> libraryWallBounds(int threads)
+{
+    omp_set_num_threads(threads);
+    gsph::SphSchemes schemes;
+    schemes.hFactor = hFactor;
+    schemes.gradientCorrection = false;
+    schemes.viscous = gsph::SphSchemes::Viscous::stressTensor;
+    // Dynamic walls: the direct sums take the walls' pressure from their density.
+    schemes.extrapolateWallPressure = false;
+    const gsph::Dictionary dict = gsph::Dictionary::readString
+    (
+        "rheology newtonian;\nnewtonianCoeffs { nu 1e-3; }\n", "rheologyProperties"
+    );
+    auto rheology = gsph::Rheology::create(dict);
+    auto treatment = gsph::StressTreatment::create(dict, *rheology, rho0, c0);
+    ParticleSet particles = mixture();
+    for (size_t i = 0; i < particles.nReal(); ++i)
+    {
+        if (particles.type[i] == gsph::boundary && i/30 >= 3) particles.group[i] = 2;
+    }
+    gsph::BoundaryConditions boundaries
+    (
+        gsph::Dictionary::readString
+        (
+            "boundaries { floor { group 1; motion fixed; wall coulomb; muW 0.3; }\n"
+            "             left { group 2; motion fixed; wall coulomb; muW 0.5; } }\n",
+            "boundaryProperties"
+        ),
+        particles
+    );
+    gsph::SphSystem system
+    (
+        particles, schemes, dx, gsph::TaitEquationOfState(rho0, c0, 7), Vector(0, -9.81),
+        std::move(rheology), std::move(treatment), std::move(boundaries)
+    );
+    system.prepare(0, true);
+    system.computeRates();
+    const gsph::FrictionBounds& friction = system.friction();
+    EXPECT_EQ(friction.slots(), 2u);
+    std::map<int, std::vector<scalar>> r;
+    const auto& p = system.particles();
+    for (size_t i = 0; i < p.nReal(); ++i)
+    {
+        if (p.type[i] != gsph::material) continue;
+        for (size_t k = 0; k < friction.slots(); ++k) r[p.id[i]].push_back(friction.wallFriction(k).bound(i));
+    }
+    omp_set_num_threads(2);
+    return r;
+}
+
+//- The same bounds summed directly: per wall group g, the push F_g = sum_j m_j
+//  (-(P_i/rho_i^2 + P_j/rho_j^2) gradW) and colour c_g = sum_j V_j gradW over
+//  its particles j, n = -c_g/|c_g|, and the bound mu_g F_g . n where that is positive.
+std::map<int, std::vector<scalar>> directWallBounds()
+{
+    const ParticleSet p = mixture();
+    const auto kernel = gsph::Kernel::create("wendlandC2", "test");
+    const gsph::TaitEquationOfState eos(rho0, c0, 7);
+    const scalar h = hFactor*dx;
+    const scalar radius2 = std::pow(kernel->support()*h, 2);
+    const scalar mu[2] = {0.3, 0.5};
+    std::map<int, std::vector<scalar>> r;
+    for (size_t i = 0; i < p.nReal(); ++i)
+    {
+        if (p.type[i] != gsph::material) continue;
+        Vector push[2] = {Vector::Zero(), Vector::Zero()};
+        Vector colour[2] = {Vector::Zero(), Vector::Zero()};
+        const scalar pi = eos.pressure(p.density[i])/(p.density[i]*p.density[i]);
+        for (size_t j = 0; j < p.nReal(); ++j)
+        {
+            const Vector rij = p.position[i] - p.position[j];
+            if (p.type[j] != gsph::boundary || rij.squaredNorm() >= radius2) continue;
+            const int g = j/30 >= 3 ? 1 : 0;
+            const Vector gradW = kernel->gradient(rij, h);
+            const scalar pj = eos.pressure(p.density[j])/(p.density[j]*p.density[j]);
+            push[g] -= p.mass[j]*(pi + pj)*gradW;
+            colour[g] += p.mass[j]/p.density[j]*gradW;
+        }
+        for (int g = 0; g < 2; ++g)
+        {
+            const scalar size = colour[g].norm();
+            const scalar normal = size > 0 ? push[g].dot(-colour[g]/size) : 0;
+            r[p.id[i]].push_back(normal > 0 ? mu[g]*normal : 0);
+        }
+    }
+    return r;
+}
+
+TEST(SphRates, CoulombWallBoundsMatchDirectSumsPerWallGroup)
+{
+    const auto expected = directWallBounds();
+    const auto one = libraryWallBounds(1);
+    const auto two = libraryWallBounds(2);
+    scalar scale = 0;
+    int corner = 0;
+    for (const auto& [id, b] : expected)
+    {
+        scale = std::max({scale, b[0], b[1]});
+        corner += b[0] > 0 && b[1] > 0;
+    }
+    ASSERT_GT(scale, 0);
+    EXPECT_GT(corner, 0) << "some particles near the corner are held by both walls";
+    for (const auto& [id, b] : expected)
+    {
+        for (int g = 0; g < 2; ++g)
+        {
+            EXPECT_NEAR(one.at(id)[g], b[g], 1e-5*scale) << "particle " << id << ", wall group " << g + 1;
+        }
+        EXPECT_EQ(one.at(id), two.at(id)) << "particle " << id;
     }
 }
 
