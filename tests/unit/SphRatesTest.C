@@ -198,16 +198,19 @@ TEST(SphRates, SymmetricPairLoopMatchesDirectSums)
     EXPECT_EQ(walls, 30*3 + 3*17);
 }
 
-//- The strain-rate magnitude |gammaDot| of each particle by id from the
-//  library (Newtonian stress tensor), on the given number of threads.
-std::map<int, scalar> libraryStrainRate(int threads, bool extrapolated)
+//- The given particles as a system with the Newtonian stress tensor (nu 1e-3),
+//  the schemes (hFactor, the stress tensor and dynamic walls set here: the
+//  direct sums take the walls' pressure and volume from their density) and the
+//  boundary conditions, prepared and with its rates computed.
+std::unique_ptr<gsph::SphSystem> newtonianRates
+(
+    gsph::SphSchemes schemes,
+    const ParticleSet& particles,
+    const gsph::Dictionary& boundaryDict
+)
 {
-    omp_set_num_threads(threads);
-    gsph::SphSchemes schemes;
     schemes.hFactor = hFactor;
     schemes.viscous = gsph::SphSchemes::Viscous::stressTensor;
-    schemes.extrapolateWallVelocity = extrapolated;
-    // Dynamic walls: the direct sums take the walls' volume from their density.
     schemes.extrapolateWallPressure = false;
     const gsph::Dictionary dict = gsph::Dictionary::readString
     (
@@ -215,19 +218,29 @@ std::map<int, scalar> libraryStrainRate(int threads, bool extrapolated)
     );
     auto rheology = gsph::Rheology::create(dict);
     auto treatment = gsph::StressTreatment::create(dict, *rheology, rho0, c0);
-    const ParticleSet particles = mixture();
-    gsph::BoundaryConditions boundaries(gsph::Dictionary::empty("none"), particles);
-    gsph::SphSystem system
+    gsph::BoundaryConditions boundaries(boundaryDict, particles);
+    auto system = std::make_unique<gsph::SphSystem>
     (
         particles, schemes, dx, gsph::TaitEquationOfState(rho0, c0, 7), Vector(0, -9.81),
         std::move(rheology), std::move(treatment), std::move(boundaries)
     );
-    system.prepare(0, true);
-    system.computeRates();
-    const auto fields = system.derivedFields();
+    system->prepare(0, true);
+    system->computeRates();
+    return system;
+}
+
+//- The strain-rate magnitude |gammaDot| of each particle by id from the
+//  library (Newtonian stress tensor), on the given number of threads.
+std::map<int, scalar> libraryStrainRate(int threads, bool extrapolated)
+{
+    omp_set_num_threads(threads);
+    gsph::SphSchemes schemes;
+    schemes.extrapolateWallVelocity = extrapolated;
+    const auto system = newtonianRates(schemes, mixture(), gsph::Dictionary::empty("none"));
+    const auto fields = system->derivedFields();
     const auto& rate = fields.scalars.at("strainRate");
     std::map<int, scalar> r;
-    for (size_t i = 0; i < system.particles().nReal(); ++i) r[system.particles().id[i]] = rate[i];
+    for (size_t i = 0; i < system->particles().nReal(); ++i) r[system->particles().id[i]] = rate[i];
     omp_set_num_threads(2);
     return r;
 }
@@ -312,43 +325,26 @@ std::map<int, std::vector<scalar>> libraryWallBounds(int threads)
 {
     omp_set_num_threads(threads);
     gsph::SphSchemes schemes;
-    schemes.hFactor = hFactor;
     schemes.gradientCorrection = false;
-    schemes.viscous = gsph::SphSchemes::Viscous::stressTensor;
-    // Dynamic walls: the direct sums take the walls' pressure from their density.
-    schemes.extrapolateWallPressure = false;
-    const gsph::Dictionary dict = gsph::Dictionary::readString
-    (
-        "rheology newtonian;\nnewtonianCoeffs { nu 1e-3; }\n", "rheologyProperties"
-    );
-    auto rheology = gsph::Rheology::create(dict);
-    auto treatment = gsph::StressTreatment::create(dict, *rheology, rho0, c0);
     ParticleSet particles = mixture();
     for (size_t i = 0; i < particles.nReal(); ++i)
     {
         if (particles.type[i] == gsph::boundary && i/30 >= 3) particles.group[i] = 2;
     }
-    gsph::BoundaryConditions boundaries
+    const auto system = newtonianRates
     (
+        schemes, particles,
         gsph::Dictionary::readString
         (
             "boundaries { floor { group 1; motion fixed; wall coulomb; muW 0.3; }\n"
             "             left { group 2; motion fixed; wall coulomb; muW 0.5; } }\n",
             "boundaryProperties"
-        ),
-        particles
+        )
     );
-    gsph::SphSystem system
-    (
-        particles, schemes, dx, gsph::TaitEquationOfState(rho0, c0, 7), Vector(0, -9.81),
-        std::move(rheology), std::move(treatment), std::move(boundaries)
-    );
-    system.prepare(0, true);
-    system.computeRates();
-    const gsph::FrictionBounds& friction = system.friction();
+    const gsph::FrictionBounds& friction = system->friction();
     EXPECT_EQ(friction.slots(), 2u);
     std::map<int, std::vector<scalar>> r;
-    const auto& p = system.particles();
+    const auto& p = system->particles();
     for (size_t i = 0; i < p.nReal(); ++i)
     {
         if (p.type[i] != gsph::material) continue;
