@@ -71,12 +71,15 @@ def block(path, name):
     return code[start:end]
 
 
-def entry(path, key, within=None):
+def entry(path, key, within=None, required=True):
     """The value of the first entry 'key value;' of the dictionary at path, nested ones
-    included (inside the first block named within, if given), as a string."""
+    included (inside the first block named within, if given), as a string; None if
+    there is none and it is not required."""
     body = block(path, within) if within else text(path)
     m = re.search(_statement(key) + r"\s+([^;{}]*?)\s*;", body, re.MULTILINE)
     if not m:
+        if not required:
+            return None
         _fail("%s: no entry '%s'%s" % (path, key, " in block '%s'" % within if within else ""))
     return m.group(1)
 

@@ -248,10 +248,12 @@ def same_time_directory(a, b, what):
 
 
 def uniform_value(path):
-    """The value of the entry 'value' of a uniform/time file, None if it has none."""
-    with open(path) as f:
-        m = re.search(r"^\s*value\s+([^;\s]+)\s*;", f.read(), re.MULTILINE)
-    return float(m.group(1)) if m else None
+    """The value of the entry 'value' of a uniform/time file, None if it has none or it is no number."""
+    value = gsphDictionary.entry(path, "value", required=False)
+    try:
+        return float(value) if value is not None else None
+    except ValueError:
+        return None
 
 
 def incomplete(case, name, expected=STATE, allowed=None, finite=False):

@@ -67,6 +67,9 @@ def dictionary_module(top):
     check(gsphDictionary.number(path, "spacing") == 0.004,
           "entry: the value, not a commented one nor maxspacing's")
     check(gsphDictionary.number(path, "back") == 3, "entry: a key, not the same word in another entry's value")
+    check(gsphDictionary.entry(path, "width", required=False) is None
+          and gsphDictionary.entry(path, "spacing", required=False) == "0.004",
+          "entry: an optional key missing is None, one present its value")
     check(gsphDictionary.vector(path, "max", within="tank") == [0.3, 0.045, 0.2], "vector: a list inside a block")
     check(gsphDictionary.vector(path, "max", within="blocks") == [0.053, 0.045, 0.1696],
           "vector: a list inside a block inside a block")
