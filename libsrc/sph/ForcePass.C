@@ -99,6 +99,12 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
     const scalar deltaHc0 = schemes_.delta*h*eos_.c0();
     const Vector hydrostatic = -eos_.rho0()/(eos_.c0()*eos_.c0())*gravity_;
     const scalar eta = laminarTerm ? laminarEta_ : 0;
+    // The walls' contact (README, Method), if the scheme has it: within
+    // wallContactFraction of a spacing of a wall particle, a stiffness (c0/r0)^2,
+    // the acceleration the material's own equation of state would give that compression.
+    const scalar contactRadius = wallContactFraction*h/schemes_.hFactor;
+    const scalar contact2 = schemes_.wallContact ? contactRadius*contactRadius : 0;
+    const scalar contactStiffness = eos_.c0()*eos_.c0()/(contactRadius*contactRadius);
 
     densityRate_.resize(nReal);
     acceleration_.resize(nReal);
@@ -181,6 +187,15 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
                 }
             }
             if (!materialI && !(materialJ && real)) return;
+            if (materialI != materialJ && r2 < contact2)
+            {
+                // A wall particle closer than any compression of the material
+                // brings one: push the material particle out (j is real material
+                // when i is the wall).
+                const Vector push = pair::wallContact(contactStiffness, contactRadius, rij, r2);
+                if (materialI) acc += push;
+                else accOf[j] -= push;
+            }
             // Viscous terms see walls through their extrapolated velocity.
             const Vector vijViscous = viscous ? Vector(vvi - wallVelocity[j]) : vij;
             const Vector corrected = correct

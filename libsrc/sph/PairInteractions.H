@@ -6,6 +6,9 @@
 
 #include "core/Dimension.H"
 
+#include <algorithm>
+#include <cmath>
+
 namespace gsph
 {
 namespace pair
@@ -70,6 +73,14 @@ inline Vector laminarViscosity
 )
 {
     return mj*etaSum/(rhoi*rhoj)*rij.dot(gradW)*inverseR2*vij;
+}
+
+//- Wall contact: the acceleration k (r0 - r) r_ij/r pushing i out from j while they are
+//- closer than r0 (r^2 < r0^2 is the caller's test).
+inline Vector wallContact(scalar stiffness, scalar radius, const Vector& rij, scalar r2)
+{
+    const scalar r = std::sqrt(r2);
+    return stiffness*(radius - r)/std::max(r, scalar(1e-12)*radius)*rij;
 }
 
 //- Density diffusion (Molteni & Colagrossi 2009): 2 delta h c0 psi (r_ji . gradW)/(r^2+eta^2) m_j/rho_j,

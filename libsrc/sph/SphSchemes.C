@@ -12,7 +12,7 @@ SphSchemes SphSchemes::read(const Dictionary& dict)
     std::vector<std::string> allowed
     {
         "kernel", "hFactor", "artificialViscosity", "densityDiffusion", "viscousTerm",
-        "clampBoundaryDensity", "wallVelocity", "wallPressure", "gradientCorrection", "timeScheme"
+        "clampBoundaryDensity", "wallContact", "wallVelocity", "wallPressure", "gradientCorrection", "timeScheme"
     };
     for (const auto& scheme : TimeIntegrator::Selector::names()) allowed.push_back(scheme + "Coeffs");
     dict.checkKeys(allowed);
@@ -44,6 +44,7 @@ SphSchemes SphSchemes::read(const Dictionary& dict)
         : Viscous::stressTensor;
     s.clampBoundaryDensity = dict.getOrDefault<bool>("clampBoundaryDensity", true);
     s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", true);
+    s.wallContact = dict.getOrDefault<bool>("wallContact", false);
     s.extrapolateWallVelocity =
         dict.getChoiceOrDefault("wallVelocity", std::string("extrapolated"), {"extrapolated", "particle"})
      == "extrapolated";

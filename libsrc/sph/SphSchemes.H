@@ -47,6 +47,9 @@ struct SphSchemes
     bool gradientCorrection = true;
     //- Clamp boundary-particle density at rho0 from below (no wall suction).
     bool clampBoundaryDensity = true;
+    //- Wall particles push out a material particle closer than
+    //- ForcePass::wallContactFraction of a spacing (README, Method: the walls' contact).
+    bool wallContact = false;
 
     //- Read system/sphSchemes.
     static SphSchemes read(const Dictionary& dict);

@@ -8,7 +8,9 @@
 // interpolation error, on a disordered mixture of material and wall
 // particles, on 1 and 2 threads (bit for bit between them). So must the
 // coulomb walls' friction bounds, summed per wall group (floor and left wall
-// each their own), with the walls' pressure push along each group's normal.
+// each their own), with the walls' pressure push along each group's normal,
+// and the walls' contact, which pushes out material particles moved closer
+// than 0.75 dx to a wall particle.
 
 #include "boundaries/BoundaryConditions.H"
 #include "equationOfState/TaitEquationOfState.H"
@@ -32,6 +34,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <tuple>
 #include <vector>
 
 // Everything in its own namespace: the unit tests compile as a unity build.
@@ -81,6 +84,19 @@ ParticleSet mixture()
     return p;
 }
 
+//- The mixture with three material particles next to the walls moved 0.45 dx
+//  towards them, into the gaps between wall particles (the walls' contact test).
+ParticleSet intruded()
+{
+    ParticleSet p = mixture();
+    const int nx = 30;
+    for (const auto& [a, b, axis] : {std::tuple{3, 5, 0}, std::tuple{3, 12, 0}, std::tuple{10, 3, dim - 1}})
+    {
+        p.position[b*nx + a][axis] -= 0.45*dx;
+    }
+    return p;
+}
+
 //- Density rate and acceleration of each particle by id.
 struct Rates
 {
@@ -90,8 +106,8 @@ struct Rates
     std::map<int, Vector> acceleration;
 };
 
-//- The library's rates on the given number of threads.
-Rates library(int threads)
+//- The library's rates on the given number of threads, with or without the walls' contact.
+Rates library(int threads, bool contact)
 {
     omp_set_num_threads(threads);
     gsph::SphSchemes schemes;
@@ -101,9 +117,10 @@ Rates library(int threads)
     schemes.alpha = alpha;
     schemes.diffusion = gsph::SphSchemes::Diffusion::fourtakas;
     schemes.delta = delta;
+    schemes.wallContact = contact;
     // Dynamic walls: the direct sums take the walls' pressure from their density.
     schemes.extrapolateWallPressure = false;
-    const ParticleSet particles = mixture();
+    const ParticleSet particles = contact ? intruded() : mixture();
     gsph::BoundaryConditions boundaries(gsph::Dictionary::empty("none"), particles);
     gsph::SphSystem system
     (
@@ -123,10 +140,14 @@ Rates library(int threads)
     return r;
 }
 
-//- The same rates summed directly from the equations.
-Rates direct()
+//- The same rates summed directly from the equations; with contact, each wall
+//  particle j closer than r0 = 0.75 dx to material particle i adds
+//  (c0/r0)^2 (r0 - r) r_ij/r to its acceleration. contactPairs counts those pairs.
+Rates direct(bool contact, int& contactPairs)
 {
-    const ParticleSet p = mixture();
+    const scalar r0 = 0.75*dx;
+    contactPairs = 0;
+    const ParticleSet p = contact ? intruded() : mixture();
     const auto kernel = gsph::Kernel::create("wendlandC2", "test");
     const gsph::TaitEquationOfState eos(rho0, c0, 7);
     const scalar h = hFactor*dx;
@@ -158,6 +179,11 @@ Rates direct()
                 drho += 2*delta*h*c0*psi*(-rij).dot(gradW)/(r2 + eta2)*mj/rhoj;
             }
             if (!materialI) continue;
+            if (contact && p.type[j] != gsph::material && r2 < r0*r0)
+            {
+                acc += c0*c0/(r0*r0)*(r0 - std::sqrt(r2))/std::sqrt(r2)*rij;
+                ++contactPairs;
+            }
             // Eq 6, pressure part, and Monaghan's artificial viscosity.
             const scalar Pj = eos.pressure(rhoj);
             acc -= mj*(Pi/(p.density[i]*p.density[i]) + Pj/(rhoj*rhoj))*gradW;
@@ -175,11 +201,14 @@ Rates direct()
     return r;
 }
 
-TEST(SphRates, SymmetricPairLoopMatchesDirectSums)
+//- The library's rates against the direct sums, and 1 against 2 threads bit for bit.
+void expectDirectSums(bool contact)
 {
-    const Rates expected = direct();
-    const Rates one = library(1);
-    const Rates two = library(2);
+    int contactPairs = 0;
+    const Rates expected = direct(contact, contactPairs);
+    if (contact) ASSERT_GT(contactPairs, 0) << "no material particle within the contact distance of a wall";
+    const Rates one = library(1, contact);
+    const Rates two = library(2, contact);
     scalar rhoScale = 0, accScale = 0;
     for (const auto& [id, d] : expected.densityRate) rhoScale = std::max(rhoScale, std::abs(d));
     for (const auto& [id, a] : expected.acceleration) accScale = std::max(accScale, a.norm());
@@ -196,6 +225,16 @@ TEST(SphRates, SymmetricPairLoopMatchesDirectSums)
         walls += one.acceleration.at(id).isZero();
     }
     EXPECT_EQ(walls, 30*3 + 3*17);
+}
+
+TEST(SphRates, SymmetricPairLoopMatchesDirectSums)
+{
+    expectDirectSums(false);
+}
+
+TEST(SphRates, WallContactMatchesDirectSums)
+{
+    expectDirectSums(true);
 }
 
 //- The given particles as a system with the Newtonian stress tensor (nu 1e-3),
