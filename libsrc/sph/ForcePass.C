@@ -187,12 +187,13 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
                 }
             }
             if (!materialI && !(materialJ && real)) return;
+            // A wall particle within the contact radius pushes the material
+            // particle out along r_ij (push: on i, or minus it on j, the real
+            // material particle when i is the wall).
+            Vector push = Vector::Zero();
             if (materialI != materialJ && r2 < contact2)
             {
-                // A wall particle closer than any compression of the material
-                // brings one: push the material particle out (j is real material
-                // when i is the wall).
-                const Vector push = pair::wallContact(contactStiffness, contactRadius, rij, r2);
+                push = pair::wallContact(contactStiffness, contactRadius, rij, r2);
                 if (materialI) acc += push;
                 else accOf[j] -= push;
             }
@@ -203,19 +204,19 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
             Vector f = pair::pressure(1, pi, pOverRho2[j], corrected);
             if constexpr (CoulombWalls)
             {
-                // A coulomb wall pushes by its pressure alone; its friction is
-                // the integrator's (CoulombFriction), bounded by mu_w times the
-                // push of its slot (rows i and j written as accOf's are).
+                // A coulomb wall pushes by its pressure (and its contact) alone;
+                // its friction is the integrator's (CoulombFriction), bounded by
+                // mu_w times the push of its slot (rows i and j written as accOf's are).
                 if (muI >= 0 || coulombMu[j] >= 0)
                 {
                     if (materialI && wallSlot[j] >= 0)
                     {
-                        wallForceOf[i*slots + wallSlot[j]] += mj*f;
+                        wallForceOf[i*slots + wallSlot[j]] += mj*f + push;
                         wallColourOf[i*slots + wallSlot[j]] += volumeOf[j]*gradW;
                     }
                     else if (!materialI && wallSlot[i] >= 0)
                     {
-                        wallForceOf[j*slots + wallSlot[i]] -= mi*f;
+                        wallForceOf[j*slots + wallSlot[i]] -= mi*f + push;
                         wallColourOf[j*slots + wallSlot[i]] -= volumeOf[i]*gradW;
                     }
                     acc += mj*f;

@@ -3,11 +3,12 @@
 // gives each real particle its density rate (continuity and density diffusion)
 // and its acceleration (pressure, the stress tensor and its compact part or the
 // laminar viscosity, artificial viscosity, gravity), and its largest
-// h |v_ij . r_ij| / r_ij^2 (eq 22) for the step; a wall particle closer to a
-// material particle than wallContactFraction of a spacing pushes it out (where the
-// pressure is too low to hold it, at a free surface); with coulomb walls it also
-// sums what FrictionBounds needs. The pair loop is compiled once per
-// combination of the terms the scheme switches on: a term that is off costs nothing.
+// h |v_ij . r_ij| / r_ij^2 (eq 22) for the step; with the walls' contact, a wall
+// particle closer to a material particle than wallContactFraction of a spacing
+// pushes it out (where the pressure is too low to hold it, at a free surface);
+// with coulomb walls it also sums what FrictionBounds needs. The pair loop is
+// compiled once per combination of the terms the scheme switches on: a term that
+// is off costs nothing (the contact, off, one distance test per material-wall pair).
 
 #include "core/Dimension.H"
 #include "equationOfState/TaitEquationOfState.H"
@@ -75,8 +76,9 @@ public:
 
     //- Distance, in spacings, below which a wall particle pushes a material particle out:
     //- below the closest approach of the material to a wall at rest (about a spacing),
-    //- above the dx/sqrt(2) at which a particle on the wall's surface sits in a gap
-    //- between two wall particles, where a pressure near zero would let it settle.
+    //- above the dx/sqrt(2) from two wall particles of a particle in the gap between
+    //- them on the wall's surface in 2D (in 3D the hollow between four is sqrt(3)/2 dx
+    //- from them, so the push starts 0.25 dx inside the surface).
     static constexpr scalar wallContactFraction = 0.75;
 
 private:

@@ -1,7 +1,6 @@
 """The walls' contact (sphSchemes wallContact): the a = 10 column of the
 aspect-ratio sweep (4 mm, in the channel), whose top slides down the back
-wall at a pressure near zero, run without it to 0.27 s and with it to 0.3 s
-(1.3 tau_c).
+wall at a pressure near zero, run to 0.3 s (1.3 tau_c) with and without it.
 
 Without the contact the extrapolated wall pressure, near zero there, holds
 nothing: a grain drifts through the wall's surface (x = 0) into the gap
@@ -57,8 +56,8 @@ for contact in ("no", "yes"):
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     check(proc.returncode == 0, "sweepRun sets up a = 10 (%s)" % proc.stdout.decode(errors="replace").strip())
     set_entry(case, "system/sphSchemes", "wallContact", contact)
-    # The leak shows by 0.25 s; the contact is watched to 0.3 s.
-    set_entry(case, "system/controlDict", "endTime", "0.27" if contact == "no" else "0.3")
+    # The leak shows by 0.25 s and lasts (in the sweep, to the end time).
+    set_entry(case, "system/controlDict", "endTime", "0.3")
     set_entry(case, "system/controlDict", "writeInterval", "0.01")
     run("particleGen", case)
     run("granularSPHFoam", case, threads=2)

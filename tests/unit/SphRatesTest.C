@@ -85,7 +85,8 @@ ParticleSet mixture()
 }
 
 //- The mixture with three material particles next to the walls moved 0.45 dx
-//  towards them, into the gaps between wall particles (the walls' contact test).
+//  towards them, head-on at the wall particle in line with each (the walls'
+//  contact test): about 0.55 dx from it.
 ParticleSet intruded()
 {
     ParticleSet p = mixture();
@@ -104,6 +105,8 @@ struct Rates
     std::map<int, scalar> densityRate;
     //- dv/dt (zero for walls).
     std::map<int, Vector> acceleration;
+    //- |dv/dt| of the walls' contact alone (the direct sums only).
+    std::map<int, scalar> contact;
 };
 
 //- The library's rates on the given number of threads, with or without the walls' contact.
@@ -159,6 +162,7 @@ Rates direct(bool contact, int& contactPairs)
         const bool materialI = p.type[i] == gsph::material;
         scalar drho = 0;
         Vector acc = Vector::Zero();
+        Vector push = Vector::Zero();
         const scalar Pi = eos.pressure(p.density[i]);
         for (size_t j = 0; j < p.nReal(); ++j)
         {
@@ -181,7 +185,7 @@ Rates direct(bool contact, int& contactPairs)
             if (!materialI) continue;
             if (contact && p.type[j] != gsph::material && r2 < r0*r0)
             {
-                acc += c0*c0/(r0*r0)*(r0 - std::sqrt(r2))/std::sqrt(r2)*rij;
+                push += c0*c0/(r0*r0)*(r0 - std::sqrt(r2))/std::sqrt(r2)*rij;
                 ++contactPairs;
             }
             // Eq 6, pressure part, and Monaghan's artificial viscosity.
@@ -196,7 +200,8 @@ Rates direct(bool contact, int& contactPairs)
             }
         }
         r.densityRate[p.id[i]] = drho;
-        r.acceleration[p.id[i]] = materialI ? Vector(acc + g) : Vector::Zero();
+        r.acceleration[p.id[i]] = materialI ? Vector(acc + push + g) : Vector::Zero();
+        r.contact[p.id[i]] = materialI ? push.norm() : 0;
     }
     return r;
 }
@@ -206,19 +211,28 @@ void expectDirectSums(bool contact)
 {
     int contactPairs = 0;
     const Rates expected = direct(contact, contactPairs);
-    if (contact) ASSERT_GT(contactPairs, 0) << "no material particle within the contact distance of a wall";
+    if (contact)
+    {
+        ASSERT_GT(contactPairs, 0) << "no material particle within the contact distance of a wall";
+    }
     const Rates one = library(1, contact);
     const Rates two = library(2, contact);
     scalar rhoScale = 0, accScale = 0;
     for (const auto& [id, d] : expected.densityRate) rhoScale = std::max(rhoScale, std::abs(d));
-    for (const auto& [id, a] : expected.acceleration) accScale = std::max(accScale, a.norm());
+    // The scale of the SPH terms, without the contact's pushes, which are far larger:
+    // each particle is held to it, plus its own push.
+    for (const auto& [id, a] : expected.acceleration)
+    {
+        accScale = std::max(accScale, a.norm() - expected.contact.at(id));
+    }
     ASSERT_GT(rhoScale, 0);
     ASSERT_GT(accScale, 9.81);
     int walls = 0;
     for (const auto& [id, d] : expected.densityRate)
     {
         EXPECT_NEAR(one.densityRate.at(id), d, 1e-5*rhoScale) << "particle " << id;
-        EXPECT_NEAR((one.acceleration.at(id) - expected.acceleration.at(id)).norm(), 0, 1e-5*accScale)
+        EXPECT_NEAR((one.acceleration.at(id) - expected.acceleration.at(id)).norm(), 0,
+                    1e-5*(accScale + expected.contact.at(id)))
             << "particle " << id;
         EXPECT_EQ(one.densityRate.at(id), two.densityRate.at(id)) << "particle " << id;
         EXPECT_EQ(one.acceleration.at(id), two.acceleration.at(id)) << "particle " << id;
