@@ -44,7 +44,7 @@ SphSchemes SphSchemes::read(const Dictionary& dict)
         : Viscous::stressTensor;
     s.clampBoundaryDensity = dict.getOrDefault<bool>("clampBoundaryDensity", true);
     s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", true);
-    s.wallContact = dict.getOrDefault<bool>("wallContact", false);
+    s.wallContact = dict.getOrDefault<bool>("wallContact", true);
     s.extrapolateWallVelocity =
         dict.getChoiceOrDefault("wallVelocity", std::string("extrapolated"), {"extrapolated", "particle"})
      == "extrapolated";

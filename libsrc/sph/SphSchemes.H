@@ -49,7 +49,7 @@ struct SphSchemes
     bool clampBoundaryDensity = true;
     //- Wall particles push out a material particle closer than
     //- ForcePass::wallContactFraction of a spacing (README, Method: the walls' contact).
-    bool wallContact = false;
+    bool wallContact = true;
 
     //- Read system/sphSchemes.
     static SphSchemes read(const Dictionary& dict);

@@ -105,8 +105,8 @@ def sweep_run(top):
     lube = 1.9 * a ** (2.0 / 3.0)
     check(gsphDictionary.number(gen, "spacing") == spacing and gsphDictionary.entry(gen, "fitBoxes") == "yes",
           "sweepRun: the spacing and fitBoxes")
-    check(gsphDictionary.entry(os.path.join(case, "system", "sphSchemes"), "wallContact") == "yes",
-          "sweepRun: the walls' contact on")
+    check(gsphDictionary.entry(os.path.join(case, "system", "sphSchemes"), "wallContact", required=False)
+          in (None, "yes"), "sweepRun: the walls' contact on (the default)")
     tank = gsphDictionary.vector(gen, "max", within="tank")
     check(0 <= tank[0] - 1.4 * l0 * (1 + lube) < 0.02 + 1e-9 and tank[1] >= h0 + 0.03,
           "sweepRun: the tank %.3f m long (1.4 (1 + Lube's %.3f) l0 = %.3f m, rounded up to 0.02 m) and %.3f m "
