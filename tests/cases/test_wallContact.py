@@ -1,6 +1,7 @@
 """The walls' contact (sphSchemes wallContact): the a = 10 column of the
 aspect-ratio sweep (4 mm, in the channel), whose top slides down the back
-wall at a pressure near zero, run to 0.3 s (1.3 tau_c) with and without it.
+wall at a pressure near zero, run to 0.3 s (1.3 tau_c) with it (the default:
+the case does not name it) and without it (wallContact no).
 
 Without the contact the extrapolated wall pressure, near zero there, holds
 nothing: a grain drifts through the wall's surface (x = 0) into the gap
@@ -50,12 +51,16 @@ def behind_and_closest(case):
 
 top = tempfile.mkdtemp(prefix="gsph_")
 results = {}
-for contact in ("no", "yes"):
+for contact in ("no", "default"):
     case = os.path.join(top, "contact_" + contact)
     proc = subprocess.run([sys.executable, sweep, case, "10", "channel", "%g" % spacing],
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     check(proc.returncode == 0, "sweepRun sets up a = 10 (%s)" % proc.stdout.decode(errors="replace").strip())
-    set_entry(case, "system/sphSchemes", "wallContact", contact)
+    schemes = os.path.join(case, "system", "sphSchemes")
+    if contact == "no":
+        set_entry(case, "system/sphSchemes", "wallContact", "no")
+    else:
+        check("wallContact" not in open(schemes).read(), "the default case does not name wallContact")
     # The leak shows by 0.25 s and lasts (in the sweep, to the end time).
     set_entry(case, "system/controlDict", "endTime", "0.3")
     set_entry(case, "system/controlDict", "writeInterval", "0.01")
@@ -68,7 +73,7 @@ for contact in ("no", "yes"):
 behind, first, closest = results["no"]
 check(behind > 0 and closest < 0.6,
       "without the contact a grain is behind the back wall (the leak this scene provokes)")
-behind, first, closest = results["yes"]
+behind, first, closest = results["default"]
 check(behind == 0, "with the contact no material particle is ever behind a wall")
 check(closest >= 0.6, "with the contact no material particle comes within 0.6 spacings of a wall particle")
 report_problems()
