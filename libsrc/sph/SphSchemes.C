@@ -42,9 +42,9 @@ SphSchemes SphSchemes::read(const Dictionary& dict)
     s.viscous = viscous == "none" ? Viscous::none
         : viscous == "laminar" ? Viscous::laminar
         : Viscous::stressTensor;
-    s.clampBoundaryDensity = dict.getOrDefault<bool>("clampBoundaryDensity", true);
-    s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", true);
-    s.wallContact = dict.getOrDefault<bool>("wallContact", true);
+    s.clampBoundaryDensity = dict.getOrDefault<bool>("clampBoundaryDensity", s.clampBoundaryDensity);
+    s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", s.gradientCorrection);
+    s.wallContact = dict.getOrDefault<bool>("wallContact", s.wallContact);
     s.extrapolateWallVelocity =
         dict.getChoiceOrDefault("wallVelocity", std::string("extrapolated"), {"extrapolated", "particle"})
      == "extrapolated";
