@@ -7,7 +7,9 @@
 // 541; in 2D mu(I) models by Zhou et al. 2017, J. Fluid Mech. 815): per
 // unit mass 2 mu_w p_w / (rho W) against the velocity, where p_w is the
 // normal stress on the walls. The integrators apply it as a friction that
-// stops a particle and never reverses it (CoulombFriction).
+// stops a particle and never reverses it (CoulombFriction). Walls that grip
+// harder than the material shears can be bounded by the material's own
+// friction mu(I) (limitedByMaterial).
 
 #include "core/Dimension.H"
 #include "core/RunTimeSelectionTable.H"
@@ -35,9 +37,14 @@ public:
     //- Name of the model.
     virtual std::string name() const = 0;
 
-    //- Deceleration bound 2 mu_w p_w / (rho W) of a particle at granular pressure p
-    //- (clipped at zero) and density rho.
-    virtual scalar deceleration(scalar p, scalar rho) const = 0;
+    //- Deceleration bound 2 mu p_w / (rho W) of a particle at granular pressure p
+    //- (clipped at zero), density rho and material friction muMaterial = mu(I):
+    //- mu is the walls' mu_w, or the smaller of mu_w and muMaterial where limitedByMaterial().
+    virtual scalar deceleration(scalar p, scalar rho, scalar muMaterial) const = 0;
+
+    //- True if the bound is the material's friction mu(I) where that is below mu_w
+    //- (the caller must then pass each particle's mu(I)).
+    virtual bool limitedByMaterial() const = 0;
 
     //- Distance W between the side walls.
     virtual scalar width() const = 0;

@@ -207,7 +207,17 @@ SphCase SphCase::readAt
     std::unique_ptr<SidewallFriction> sidewalls;
     if (std::filesystem::exists(sidewallFile))
     {
-        sidewalls = SidewallFriction::create(Dictionary::readFile(sidewallFile));
+        const Dictionary sidewallDict = Dictionary::readFile(sidewallFile);
+        sidewalls = SidewallFriction::create(sidewallDict);
+        if (sidewalls && sidewalls->limitedByMaterial() && !(treatment && rheology->frictional()))
+        {
+            throw FatalError
+            (
+                "limitByMaterialFriction bounds the side walls' friction by the material's mu(I): it needs a"
+                " frictional rheology (muI, muIRegularised) and viscousTerm stressTensor",
+                sidewallDict.modelCoeffs("sidewallFriction", sidewalls->name()).where("limitByMaterialFriction")
+            );
+        }
     }
 
     c.system = std::make_unique<SphSystem>

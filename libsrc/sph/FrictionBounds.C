@@ -4,8 +4,10 @@
 #include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
+#include "sph/StressPass.H"
 
 #include <algorithm>
+#include <limits>
 
 namespace gsph
 {
@@ -52,17 +54,19 @@ void FrictionBounds::resetWallSums(size_t nReal)
     wallColour_.assign(nReal*slots(), Vector::Zero());
 }
 
-void FrictionBounds::setSidewalls(const ParticleSet& particles, const std::vector<scalar>& pressure)
+void FrictionBounds::setSidewalls(const ParticleSet& particles, const std::vector<scalar>& pressure, const StressPass* stress)
 {
     if (!sidewalls_) return;
     const int* type = particles.type.data();
     const scalar* rho = particles.density.data();
+    const StressPass* limit = sidewalls_->limitedByMaterial() ? stress : nullptr;
     sidewallFriction_.reset(particles.nReal());
     forEachParticle(particles.nReal(), [&](size_t i)
     {
         if (type[i] != material) return;
+        const scalar mu = limit ? limit->friction(i) : std::numeric_limits<scalar>::infinity();
         // In the plane of the flow every direction is along the side walls.
-        sidewallFriction_.set(i, sidewalls_->deceleration(pressure[i], rho[i]), Vector::Zero());
+        sidewallFriction_.set(i, sidewalls_->deceleration(pressure[i], rho[i], mu), Vector::Zero());
     });
     sidewallFriction_.finish();
 }

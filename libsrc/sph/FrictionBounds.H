@@ -22,6 +22,7 @@ namespace gsph
 
 class BoundaryConditions;
 class ParticleSet;
+class StressPass;
 
 //- The side walls' and coulomb walls' friction bounds of each material particle.
 class FrictionBounds
@@ -53,8 +54,9 @@ public:
     //- (the force pass adds to it).
     Vector* wallColour() { return wallColour_.data(); }
 
-    //- The side walls' bound 2 mu_w max(p, 0) / (rho W) of each real material particle (none without side walls).
-    void setSidewalls(const ParticleSet& particles, const std::vector<scalar>& pressure);
+    //- The side walls' bound 2 mu max(p, 0) / (rho W) of each real material particle (none without
+    //- side walls); stress gives each particle's mu(I) where the walls are limited by it (else null).
+    void setSidewalls(const ParticleSet& particles, const std::vector<scalar>& pressure, const StressPass* stress);
 
     //- Each slot's bound of each real material particle from the wall sums: mu_w N
     //- along the slot's wall normal n = -colour/|colour|, none where its walls pull.

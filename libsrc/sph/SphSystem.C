@@ -136,7 +136,7 @@ void SphSystem::computeRates()
         {particles_, search_, table_, pressures_, wallVelocity_.velocity(), geometry_, stress_.get()},
         friction_, boundaries_.anyCoulombWall()
     );
-    friction_.setSidewalls(particles_, pressures_.pressure());
+    friction_.setSidewalls(particles_, pressures_.pressure(), stress_.get());
 }
 
 TimeStepLimits SphSystem::limits() const

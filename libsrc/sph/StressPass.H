@@ -68,6 +68,9 @@ public:
     //- Viscosity of the compact part of each particle's stress (halo included).
     const scalar* compactViscosity() const { return compactViscosity_.data(); }
 
+    //- Friction coefficient mu(I) of particle i at its strain rate and granular pressure (after compute).
+    scalar friction(size_t i) const { return rheology_.friction(strainRate_[i], granularPressure_[i]); }
+
     //- Add strain rate, viscosity, inertial number and friction of n real particles
     //- to the output fields (nothing before the first compute).
     void addFields(FieldData& fields, size_t n) const;

@@ -24,6 +24,7 @@ PHYS = "constant/physicalProperties"
 RHEO = "constant/rheologyProperties"
 BOUND = "constant/boundaryProperties"
 PPROPS = "constant/particleProperties"
+SIDE = "constant/sidewallProperties"
 
 GARBAGE = bytes([0x00, 0x9f, 0xff, 0x01, 0xfe, 0x7f, 0x80, 0x02, 0xc3, 0x28]) * 7
 
@@ -581,6 +582,17 @@ def defects():
     add(Defect("boundaryProperties: domain excluding the walls (fails at time 0)", S,
                lambda c: append(c, BOUND, "\ndomain\n{\n    min (0 0);\n    max (1 1);\n}\n") and None,
                None, None, ["left the domain", "particle"]))
+    # -- the side walls bounded by the material's friction ------------------ #
+    add(Defect("sidewallProperties: limitByMaterialFriction not a switch", S,
+               lambda c: (replace(c, SIDE, "thetaW  24.8;", "thetaW  24.8;\n    limitByMaterialFriction maybe;"),
+                          entry_line(c, SIDE, "limitByMaterialFriction"))[1],
+               SIDE, "limitByMaterialFriction"))
+    add(Defect("sidewallProperties: limitByMaterialFriction without the stress tensor's mu(I)", S,
+               lambda c: (set_value(c, SCHEMES, "viscousTerm", "none"),
+                          replace(c, SIDE, "thetaW  24.8;", "thetaW  24.8;\n    limitByMaterialFriction yes;"),
+                          entry_line(c, SIDE, "limitByMaterialFriction"))[2],
+               SIDE, "limitByMaterialFriction", ["mu(I)", "stressTensor"]))
+
     return d
 
 

@@ -15,6 +15,12 @@ to shear (the top row, at the pressure of half a spacing, is held by neither
 the walls nor its own yield stress), so the stop is checked to 5 % in
 distance and 10 % in time.
 
+Walls rougher than the material, bounded by its friction
+(limitByMaterialFriction yes): with mu_w = tan(24.8 deg) above mu_s =
+tan(20.9 deg) the block, which does not shear (I = 0), is held by mu_s p,
+so its mean speed falls at mu_s g H/W within 1 % over the first quarter of
+the slide, it stops after U0^2/(2 a) within 5 %, and it never moves back.
+
 The same friction from real side walls: in 3D the walls are boundary
 particles, coulomb walls of mu_w = tan(24.8 deg) W = 0.044 m apart (11
 particles across at 4 mm), and a layer H = 0.04 m deep (10 rows) slides at U0
@@ -50,11 +56,13 @@ from test_chuteExact import DEPTH, chute, mean_speed, mean_x_displacement  # noq
 
 G, H, W, U0 = 9.81, 0.02, 0.045, 0.5
 MU = math.tan(math.radians(24.8))
+MU_S = math.tan(math.radians(20.9))  # the chute's (the collapse tutorials') mu_s
 
 
-def channel(top, name, scheme, model):
-    """The level layer sliding over a frictionless floor, between side walls (model) or none."""
-    deceleration = MU * G * H / W
+def channel(top, name, scheme, model, mu=MU, extra=""):
+    """The level layer sliding over a frictionless floor, between side walls (model) or none,
+    held back by mu g H/W (extra: more entries of the coulomb model's block)."""
+    deceleration = mu * G * H / W
     stop = U0 / deceleration
     case = chute(top, name, 0.0, 20, "%.4f" % (1.5 * stop), "timeScheme", scheme)
     set_entry(case, "system/controlDict", "writeInterval", "%.6g" % (stop / 50))
@@ -62,7 +70,7 @@ def channel(top, name, scheme, model):
         f.write("boundaries { floor { group 1; motion fixed; wall coulomb; muW 0; } }\n")
     with open(os.path.join(case, "constant", "sidewallProperties"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class dictionary; object sidewallProperties; }\n"
-                "sidewallFriction %s;\ncoulombCoeffs { width %g; thetaW 24.8; }\n" % (model, W))
+                "sidewallFriction %s;\ncoulombCoeffs { width %g; thetaW 24.8; %s}\n" % (model, W, extra))
     gen = os.path.join(case, "system", "particleGenDict")
     text = open(gen).read()
     moving = text.replace("max (0.02 0.02); }", "max (0.02 0.02); velocity (%g 0); }" % U0)
@@ -139,6 +147,17 @@ def main():
         check(all(abs(u) < 0.01 * U0 for u in after),
               "%s: stays stopped, never moving back (|mean speed| below 1 %% of U0: %.2g)"
               % (scheme, max(abs(u) for u in after)))
+    # Walls rougher than the material (mu_w above mu_s), bounded by its mu(I):
+    # the block does not shear, so I = 0 and they hold it by mu_s g H/W.
+    case, log, deceleration, stop = channel(top, "limitedByMaterial", "verlet", "coulomb", MU_S,
+                                            "limitByMaterialFriction yes; ")
+    slope, stopped, moved, distance, after = slide(case, "limitedByMaterial", deceleration, stop, DEPTH)
+    check(abs(-slope - deceleration) < 0.01 * deceleration,
+          "limitedByMaterial: decelerates at mu_s g H/W within 1 % over the first quarter of the slide")
+    check(abs(moved - distance) < 0.05 * distance, "limitedByMaterial: stops after U0^2/(2 a) within 5 %")
+    check(all(abs(u) < 0.01 * U0 for u in after),
+          "limitedByMaterial: stays stopped, never moving back (|mean speed| below 1 %% of U0: %.2g)"
+          % max(abs(u) for u in after))
     case, log, _, stop = channel(top, "planeStrain", "verlet", "none")
     check("side walls" not in log, "none: plane strain, no side walls in the log")
     last = mean_speed(case, times(case)[-1])

@@ -88,7 +88,7 @@ TEST(FrictionBounds, NothingWithoutSideWallsOrCoulombWalls)
     gsph::FrictionBounds friction(nullptr);
     friction.markWalls(p, walls(p, ""));
     for (size_t i = 0; i < p.size(); ++i) EXPECT_EQ(friction.wallMu()[i], -1);
-    friction.setSidewalls(p, {100, 200, 300, 400});
+    friction.setSidewalls(p, {100, 200, 300, 400}, nullptr);
     EXPECT_FALSE(friction.any());
     EXPECT_EQ(friction.sidewalls(), nullptr);
     Vector v = Vector::Constant(0.3);
@@ -102,7 +102,7 @@ TEST(FrictionBounds, SidewallBoundIsTwoMuPOverRhoWOnMaterial)
     const auto p = particles();
     gsph::FrictionBounds friction(sidewalls());
     friction.markWalls(p, walls(p, ""));
-    friction.setSidewalls(p, {300, -50, 0, 900});
+    friction.setSidewalls(p, {300, -50, 0, 900}, nullptr);
     ASSERT_TRUE(friction.any());
     const scalar bound = 2*muW*300/(rho*width);
     EXPECT_NEAR(friction.sidewallFriction().bound(0), bound, 1e-12);
