@@ -19,6 +19,7 @@ CoulombSidewalls::CoulombSidewalls(const Dictionary& coeffs)
          coeffs.getBounded<double>("width", 1e-9, 1e6))
     ),
     mu_(FrictionLaw::readCoefficient(coeffs, "muW", "thetaW")),
+    twoMuOverW_(2*mu_/width_),
     limitedByMaterial_(coeffs.getOrDefault<bool>("limitByMaterialFriction", false))
 {}
 

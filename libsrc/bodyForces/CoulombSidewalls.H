@@ -17,8 +17,6 @@
 
 #include "bodyForces/SidewallFriction.H"
 
-#include <algorithm>
-
 namespace gsph
 {
 
@@ -36,8 +34,8 @@ public:
     scalar deceleration(scalar p, scalar rho, scalar muMaterial) const override
     {
         if (!(p > 0)) return 0;
-        const scalar mu = limitedByMaterial_ ? std::min(mu_, muMaterial) : mu_;
-        return 2*mu*p/(width_*rho);
+        if (limitedByMaterial_ && muMaterial < mu_) return 2*muMaterial/width_*p/rho;
+        return twoMuOverW_*p/rho;
     }
 
     //- True if mu is bounded by the material's mu(I).
@@ -54,6 +52,8 @@ private:
     scalar width_;
     //- Friction coefficient of the walls.
     scalar mu_;
+    //- 2 mu_w / W.
+    scalar twoMuOverW_;
     //- Whether mu is bounded by the material's mu(I).
     bool limitedByMaterial_;
 };
