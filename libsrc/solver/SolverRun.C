@@ -257,6 +257,7 @@ int SolverRun::run()
     {
         std::cout << ", side walls " << system.friction().sidewalls()->name() << " " << system.friction().sidewalls()->width()
                   << " m apart";
+        if (system.friction().sidewalls()->limitedByMaterial()) std::cout << " (bounded by the material's mu(I))";
     }
     const Halo& halo = system.boundaries().halo();
     for (int d = 0; d < dim; ++d)

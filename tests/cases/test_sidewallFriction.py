@@ -151,6 +151,7 @@ def main():
     # the block does not shear, so I = 0 and they hold it by mu_s g H/W.
     case, log, deceleration, stop = channel(top, "limitedByMaterial", "verlet", "coulomb", MU_S,
                                             "limitByMaterialFriction yes; ")
+    check("bounded by the material's mu(I)" in log, "limitedByMaterial: the log says the walls are bounded")
     slope, stopped, moved, distance, after = slide(case, "limitedByMaterial", deceleration, stop, DEPTH)
     check(abs(-slope - deceleration) < 0.01 * deceleration,
           "limitedByMaterial: decelerates at mu_s g H/W within 1 % over the first quarter of the slide")
