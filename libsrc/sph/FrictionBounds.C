@@ -1,6 +1,7 @@
 #include "sph/FrictionBounds.H"
 
 #include "boundaries/BoundaryConditions.H"
+#include "core/FatalError.H"
 #include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
@@ -59,6 +60,10 @@ void FrictionBounds::setSidewalls(const ParticleSet& particles, const std::vecto
     if (!sidewalls_) return;
     const int* type = particles.type.data();
     const scalar* rho = particles.density.data();
+    if (sidewalls_->limitedByMaterial() && !stress)
+    {
+        throw FatalError("side walls bounded by the material's mu(I) need the stress pass (viscousTerm stressTensor)");
+    }
     const StressPass* limit = sidewalls_->limitedByMaterial() ? stress : nullptr;
     sidewallFriction_.reset(particles.nReal());
     forEachParticle(particles.nReal(), [&](size_t i)

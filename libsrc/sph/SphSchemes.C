@@ -45,12 +45,12 @@ SphSchemes SphSchemes::read(const Dictionary& dict)
     s.clampBoundaryDensity = dict.getOrDefault<bool>("clampBoundaryDensity", s.clampBoundaryDensity);
     s.gradientCorrection = dict.getOrDefault<bool>("gradientCorrection", s.gradientCorrection);
     s.wallContact = dict.getOrDefault<bool>("wallContact", s.wallContact);
+    const std::string velocity = s.extrapolateWallVelocity ? "extrapolated" : "particle";
     s.extrapolateWallVelocity =
-        dict.getChoiceOrDefault("wallVelocity", std::string("extrapolated"), {"extrapolated", "particle"})
-     == "extrapolated";
+        dict.getChoiceOrDefault("wallVelocity", velocity, {"extrapolated", "particle"}) == "extrapolated";
+    const std::string pressure = s.extrapolateWallPressure ? "extrapolated" : "dynamic";
     s.extrapolateWallPressure =
-        dict.getChoiceOrDefault("wallPressure", std::string("extrapolated"), {"extrapolated", "dynamic"})
-     == "extrapolated";
+        dict.getChoiceOrDefault("wallPressure", pressure, {"extrapolated", "dynamic"}) == "extrapolated";
     return s;
 }
 

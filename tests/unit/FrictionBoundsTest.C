@@ -1,7 +1,8 @@
 // The friction pass (gsph::FrictionBounds) on a hand-made set of particles:
 // without side walls or coulomb walls it sets no bound; the side walls'
 // bound is 2 mu_w p / (rho W) on material particles only, none under
-// tension, in every direction of the plane; a coulomb wall's bound is mu_w
+// tension, in every direction of the plane (bounded by the material's
+// mu(I), they refuse to run without it); a coulomb wall's bound is mu_w
 // times the wall's push along the normal into the material, none where the
 // wall pulls, and it takes only the velocity along the wall. Two coulomb
 // wall groups meeting at a corner each get a slot with their own bound
@@ -16,6 +17,8 @@
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 #include "sph/FrictionBounds.H"
+
+#include "ExpectError.H"
 
 #include <gtest/gtest.h>
 
@@ -68,15 +71,15 @@ gsph::BoundaryConditions walls(const gsph::ParticleSet& p, const std::string& wa
     );
 }
 
-//- Coulomb side walls W apart with friction coefficient muW.
-std::unique_ptr<gsph::SidewallFriction> sidewalls()
+//- Coulomb side walls W apart with friction coefficient muW (and more entries of their block).
+std::unique_ptr<gsph::SidewallFriction> sidewalls(const std::string& extra = "")
 {
     return gsph::SidewallFriction::create
     (
         Dictionary::readString
         (
             "sidewallFriction coulomb;\ncoulombCoeffs { width " + std::to_string(width) + "; muW "
-          + std::to_string(muW) + "; }\n",
+          + std::to_string(muW) + "; " + extra + "}\n",
             "sidewallProperties"
         )
     );
@@ -123,6 +126,15 @@ TEST(FrictionBounds, SidewallBoundIsTwoMuPOverRhoWOnMaterial)
     slow[1] = 0.5*dt*bound;
     friction.apply(slow, 0, dt);
     EXPECT_EQ(slow, Vector::Zero()) << "the friction stops a particle, never reverses it";
+}
+
+TEST(FrictionBounds, SidewallsBoundedByTheMaterialNeedItsFriction)
+{
+    if (gsph::dim != 2) GTEST_SKIP() << "side walls are a plane model: 3D refuses them (SidewallFriction3DTest)";
+    const auto p = particles();
+    gsph::FrictionBounds friction(sidewalls("limitByMaterialFriction yes; "));
+    friction.markWalls(p, walls(p, ""));
+    gsph::test::expectError([&] { friction.setSidewalls(p, {300, -50, 0, 900}, nullptr); }, {"mu(I)", "stressTensor"});
 }
 
 TEST(FrictionBounds, CoulombWallBoundIsMuTimesThePush)
