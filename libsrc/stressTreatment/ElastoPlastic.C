@@ -10,9 +10,9 @@ const StressTreatment::Selector::Add<ElastoPlastic> addElastoPlastic("elastoPlas
 
 } // namespace
 
-ElastoPlastic::ElastoPlastic(const Dictionary& coeffs, scalar rho0, scalar c0)
+ElastoPlastic::ElastoPlastic(const Dictionary& coeffs, const Rheology& rheology, scalar rho0, scalar c0)
 :
-    StressRelaxation(coeffs, rho0, c0)
+    StressRelaxation(coeffs, rheology, rho0, c0)
 {}
 
 } // namespace gsph

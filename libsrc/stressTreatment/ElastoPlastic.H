@@ -19,7 +19,7 @@ class ElastoPlastic : public StressRelaxation
 {
 public:
     //- Read shearModulusFraction and compactViscosityFraction, as stressRelaxation.
-    ElastoPlastic(const Dictionary& coeffs, scalar rho0, scalar c0);
+    ElastoPlastic(const Dictionary& coeffs, const Rheology& rheology, scalar rho0, scalar c0);
 
     //- Name of the treatment.
     std::string name() const override { return "elastoPlastic"; }

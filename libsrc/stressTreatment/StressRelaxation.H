@@ -22,7 +22,7 @@ class StressRelaxation : public StressTreatment
 {
 public:
     //- Read shearModulusFraction (G = fraction rho0 c0^2).
-    StressRelaxation(const Dictionary& coeffs, scalar rho0, scalar c0);
+    StressRelaxation(const Dictionary& coeffs, const Rheology& rheology, scalar rho0, scalar c0);
 
     //- Name of the treatment.
     std::string name() const override { return "stressRelaxation"; }

@@ -29,13 +29,13 @@ std::unique_ptr<StressTreatment> StressTreatment::create
         }
         return Selector::create
         (
-            "stressTreatment", "viscosityCap", dict.fileName(), Dictionary::empty(dict.fileName()), rho0, c0
+            "stressTreatment", "viscosityCap", dict.fileName(), Dictionary::empty(dict.fileName()), rheology, rho0, c0
         );
     }
     const std::string name = dict.getChoice("stressTreatment", Selector::names());
     auto treatment = Selector::create
     (
-        "stressTreatment", name, dict.where("stressTreatment"), dict.modelCoeffs("stressTreatment", name), rho0, c0
+        "stressTreatment", name, dict.where("stressTreatment"), dict.modelCoeffs("stressTreatment", name), rheology, rho0, c0
     );
     if (!treatment->boundsViscosity() && !std::isfinite(rheology.viscosity(0, 1, 1)))
     {

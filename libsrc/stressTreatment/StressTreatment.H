@@ -37,8 +37,8 @@ struct StressInputs
 class StressTreatment
 {
 public:
-    //- The selection table, built from the coefficient block, rho0 and c0.
-    using Selector = RunTimeSelectionTable<StressTreatment, const Dictionary&, scalar, scalar>;
+    //- The selection table, built from the coefficient block, the rheology, rho0 and c0.
+    using Selector = RunTimeSelectionTable<StressTreatment, const Dictionary&, const Rheology&, scalar, scalar>;
 
     virtual ~StressTreatment() = default;
 

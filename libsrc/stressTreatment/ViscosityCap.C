@@ -2,6 +2,7 @@
 
 #include "io/Dictionary.H"
 #include "particles/ParticleSet.H"
+#include "rheology/Rheology.H"
 
 #include <limits>
 
@@ -13,7 +14,7 @@ namespace
 const StressTreatment::Selector::Add<ViscosityCap> addViscosityCap("viscosityCap");
 }
 
-ViscosityCap::ViscosityCap(const Dictionary& coeffs, scalar rho0, scalar c0)
+ViscosityCap::ViscosityCap(const Dictionary& coeffs, const Rheology& rheology, scalar rho0, scalar c0)
 :
     etaMax_
     (
@@ -21,9 +22,15 @@ ViscosityCap::ViscosityCap(const Dictionary& coeffs, scalar rho0, scalar c0)
       ? coeffs.getBounded<double>("etaMax", 1e-12, 1e300)
       : std::numeric_limits<double>::infinity()
     ),
-    viscousNumber_(coeffs.getOrDefaultBounded<double>("viscousNumber", 0.125, 1e-6, 0.5))
+    viscousNumber_(coeffs.getOrDefaultBounded<double>("viscousNumber", 0.125, 1e-6, 0.5)),
+    compactFraction_
+    (
+        rheology.frictional() || coeffs.found("compactViscosityFraction")
+      ? coeffs.getOrDefaultBounded<double>("compactViscosityFraction", 0.02, 0.0, 0.2)
+      : std::numeric_limits<double>::infinity()
+    )
 {
-    coeffs.checkKeys({"etaMax", "viscousNumber"});
+    coeffs.checkKeys({"etaMax", "viscousNumber", "compactViscosityFraction"});
 }
 
 void ViscosityCap::stress

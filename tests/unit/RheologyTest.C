@@ -452,6 +452,38 @@ TEST(StressTreatment, ViscosityCapStress)
     EXPECT_NEAR(StressTreatment::deviatoricStrainRate(L[1]).trace(), 0, 1e-15);
 }
 
+// The compact operator carries all of a Newtonian fluid's viscosity (constant
+// eta, where it is exact), but of a frictional rheology's capped viscosity only
+// up to compactViscosityFraction rho0 c0 h (0.02 by default), as the carried
+// stresses do; the fraction is range-checked.
+TEST(StressTreatment, ViscosityCapCompactPartBoundedForFrictionalRheologies)
+{
+    const scalar rhoC0h = 1550*30*1.3e-3;
+    const std::string newtonian = rheologyText("newtonian", "nu 1e-2;");
+    const auto rn = build(newtonian);
+    const auto tn = treatmentFor(newtonian, *rn);
+    EXPECT_DOUBLE_EQ(tn->compactViscosity(15.5, rhoC0h), 15.5);
+
+    const std::string capped = regularisedText("grain", "stressTreatment viscosityCap; viscosityCapCoeffs { etaMax 50; }");
+    const auto r = build(capped);
+    const auto t = treatmentFor(capped, *r);
+    EXPECT_DOUBLE_EQ(t->compactViscosity(0.1, rhoC0h), 0.1);
+    EXPECT_DOUBLE_EQ(t->compactViscosity(2.0, rhoC0h), 0.02*rhoC0h);
+    EXPECT_DOUBLE_EQ(t->compactViscosity(1e9, rhoC0h), 0.02*rhoC0h);
+
+    const std::string wider = regularisedText
+    (
+        "grain", "stressTreatment viscosityCap; viscosityCapCoeffs { etaMax 50; compactViscosityFraction 0.1; }"
+    );
+    EXPECT_DOUBLE_EQ(treatmentFor(wider, *r)->compactViscosity(1e9, rhoC0h), 0.1*rhoC0h);
+    // A fraction as large as 1 would make the compact part the whole cap again.
+    const std::string tooWide = regularisedText
+    (
+        "grain", "stressTreatment viscosityCap; viscosityCapCoeffs { etaMax 50; compactViscosityFraction 1; }"
+    );
+    expectError([&] { treatmentFor(tooWide, *r); }, {"compactViscosityFraction"});
+}
+
 //- Random velocity gradient with entries of size up to scale.
 Tensor randomGradient(std::mt19937& random, scalar scale)
 {
