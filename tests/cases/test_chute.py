@@ -10,7 +10,12 @@ from the two lowest rows, below 2 % of the surface speed) and never run past
 the analytical surface speed by 10 % (with the study's dynamic walls the
 layer left its base at 4.5 s and reached 2.9 times it by 6 s); its profile,
 averaged over 4-10 s, must be the Bagnold profile within 3 % (GDR MiDi 2004;
-Jop, Forterre & Pouliquen 2006), with mass conserved exactly."""
+Jop, Forterre & Pouliquen 2006), with mass conserved exactly.
+The same layer under the viscosity cap (etaMax 5 Pa s, predictor-corrector),
+run 6 s and averaged over 4-6 s, must pass the same checks against the 1D
+layer with the same cap (which leads the uncapped one by 6 % at 1 s): with
+all of the capped viscosity in the compact operator it broke its rows at
+3.5 s and ran past the analytical surface speed by 16 % at 4 s."""
 
 import math
 import os
@@ -25,15 +30,17 @@ sys.path.insert(0, CHUTE)
 import bagnoldProfile  # noqa: E402
 import layerFlow  # noqa: E402
 
-SLOPE, ACROSS, END, AVERAGE_FROM = 26.5, 20, 10.0, 4.0
+SLOPE, ACROSS = 26.5, 20
 
 
-def main():
+def chute(top, name, end, average_from, settings="", eta_max=math.inf):
+    """Run the layer from rest to end (chuteRun settings added) and check it, on the way
+    against the 1D layer with the viscosity capped at eta_max."""
+    print("== %s" % name)
     theta = math.radians(SLOPE)
-    top = tempfile.mkdtemp(prefix="gsph_chute_")
-    case = os.path.join(top, "chute")
-    if os.system("%s %s %s %g %d endTime %g" % (sys.executable, os.path.join(CHUTE, "chuteRun"),
-                                                 case, SLOPE, ACROSS, END)) != 0:
+    case = os.path.join(top, name)
+    if os.system("%s %s %s %g %d endTime %g %s" % (sys.executable, os.path.join(CHUTE, "chuteRun"),
+                                                    case, SLOPE, ACROSS, end, settings)) != 0:
         fail("chuteRun failed")
     set_entry(case, "system/controlDict", "writeInterval", "0.25")
     run("particleGen", case)
@@ -41,7 +48,8 @@ def main():
     check(log.rstrip().endswith("End"), "the run ends with End")
     rows = bagnoldProfile.history(case, theta)
     exact = bagnoldProfile.profile(theta, 0.02)(0.02)
-    reference = {round(t, 6): us for t, us, _ in layerFlow.history(theta, 0.02, 2.0, dt=1e-3, every=1.0)}
+    reference = {round(t, 6): us for t, us, _ in layerFlow.history(theta, 0.02, 2.0, dt=1e-3, every=1.0,
+                                                                      eta_max=eta_max)}
     for row in rows:
         print("t = %5.2f s: surface %.4f m/s (%.3f of the analytical %.4f), L2 %.4f, slip %+.4f, gap %+.3f"
               % (row["time"], row["surface"], row["surface"] / exact, exact, row["error"], row["slip"],
@@ -58,12 +66,19 @@ def main():
     fastest = max(r["surface"] for r in rows)
     check(fastest < 1.1 * exact, "the layer never runs past the analytical surface speed by 10 %% (%.3f of it)"
           % (fastest / exact))
-    error = bagnoldProfile.profile_error(case, theta, AVERAGE_FROM)
+    error = bagnoldProfile.profile_error(case, theta, average_from)
     check(error < 0.03, "the profile averaged over %g-%g s is the Bagnold profile within 3 %% (L2 %.4f)"
-          % (AVERAGE_FROM, END, error))
+          % (average_from, end, error))
     mass0 = sorted(material(read_time(case, "0"), "mass"))
     mass1 = sorted(material(read_time(case, times(case)[-1]), "mass"))
     check(mass0 == mass1, "every material particle keeps its mass (mass conserved exactly)")
+
+
+def main():
+    top = tempfile.mkdtemp(prefix="gsph_chute_")
+    chute(top, "tutorial", 10.0, 4.0)
+    # chuteRun sets etaMax 5 Pa s for viscosityCap.
+    chute(top, "viscosityCap", 6.0, 4.0, "stressTreatment viscosityCap timeScheme predictorCorrector", eta_max=5.0)
     shutil.rmtree(top, ignore_errors=True)
 
 

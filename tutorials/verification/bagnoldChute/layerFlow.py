@@ -27,10 +27,11 @@ class Layer:
 
     def __init__(self, theta, depth, cells=80, rho=1550.0, g=9.81, d=1.15e-3, rho_i=2500.0,
                  mu_s=math.tan(math.radians(20.9)), mu_2=math.tan(math.radians(32.76)), i0=0.279,
-                 alpha_r=1e-6, u0=0.0):
+                 alpha_r=1e-6, u0=0.0, eta_max=math.inf):
         self.theta, self.h, self.n = theta, depth, cells
         self.rho, self.g, self.d, self.rho_i = rho, g, d, rho_i
         self.mu_s, self.mu_2, self.i0, self.alpha_r = mu_s, mu_2, i0, alpha_r
+        self.eta_max = eta_max
         self.dz = depth / cells
         self.u = [u0] * cells
         # Pressure on the faces: face k is the bottom of cell k, face n the free surface.
@@ -38,12 +39,12 @@ class Layer:
         self.t = 0.0
 
     def viscosity(self, rate, p):
-        """eta of eq 16 at strain rate rate and pressure p."""
+        """eta of eq 16 at strain rate rate and pressure p, capped at eta_max (viscosityCap)."""
         if p <= 0:
             return 0.0
         inertial = self.d * rate / math.sqrt(p / self.rho_i)
         mu = self.mu_s + (self.mu_2 - self.mu_s) * inertial / (self.i0 + inertial)
-        return mu * p / math.sqrt(rate * rate + self.alpha_r * self.alpha_r)
+        return min(mu * p / math.sqrt(rate * rate + self.alpha_r * self.alpha_r), self.eta_max)
 
     def face_viscosities(self, u):
         """eta on faces 0 (the base, through the mirror -u_0) to n - 1; the surface face has none."""
