@@ -21,7 +21,7 @@ namespace gsph
 class StressRelaxation : public StressTreatment
 {
 public:
-    //- Read shearModulusFraction (G = fraction rho0 c0^2).
+    //- Read shearModulusFraction (G = fraction rho0 c0^2) and compactViscosityFraction.
     StressRelaxation(const Dictionary& coeffs, const Rheology& rheology, scalar rho0, scalar c0);
 
     //- Name of the treatment.

@@ -6,8 +6,8 @@
 // compactViscosityFraction rho0 c0 h, as for the carried stresses: eta then
 // varies by orders of magnitude between static and flowing zones, and the
 // pair mean of the compact operator would carry a static zone's viscosity
-// into the flow beside it (the collapse creeps) and drives a particle-scale
-// mode at a chute's base (the chute runs away).
+// into the flow beside it (the capped collapse ran out 11-16 % too far) and
+// drives a particle-scale mode at a chute's base (the chute ran away).
 
 #include "stressTreatment/StressTreatment.H"
 
