@@ -71,7 +71,7 @@ std::vector<std::string> StressRelaxation::componentNames()
 StressRelaxation::StressRelaxation(const Dictionary& coeffs, const Rheology&, scalar rho0, scalar c0)
 :
     G_(coeffs.getOrDefaultBounded<double>("shearModulusFraction", 0.5, 1e-6, 10.0)*rho0*c0*c0),
-    compactFraction_(coeffs.getOrDefaultBounded<double>("compactViscosityFraction", 0.02, 0.0, 0.2))
+    compactFraction_(compactViscosityFraction(coeffs))
 {
     coeffs.checkKeys({"shearModulusFraction", "compactViscosityFraction"});
 }

@@ -59,6 +59,11 @@ std::unique_ptr<StressTreatment> StressTreatment::create
     return treatment;
 }
 
+scalar StressTreatment::compactViscosityFraction(const Dictionary& coeffs)
+{
+    return coeffs.getOrDefaultBounded<double>("compactViscosityFraction", 0.02, 0.0, 0.2);
+}
+
 Tensor StressTreatment::deviatoricStrainRate(const Tensor& L)
 {
     Tensor D = L + L.transpose();

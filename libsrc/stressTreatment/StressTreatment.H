@@ -96,6 +96,10 @@ public:
     //- Extra squared wave speed the treatment adds to the sound speed (e.g. shear waves).
     virtual scalar extraWaveSpeedSquared(scalar rho) const { return 0; }
 
+    //- The bound of the compact part, in units of rho0 c0 h: coeffs' compactViscosityFraction
+    //- (default 0.02, between 0 and 0.2).
+    static scalar compactViscosityFraction(const Dictionary& coeffs);
+
     //- Deviatoric part of the strain-rate tensor gammaDot = L + L^T (eq 13).
     static Tensor deviatoricStrainRate(const Tensor& L);
 

@@ -26,7 +26,7 @@ ViscosityCap::ViscosityCap(const Dictionary& coeffs, const Rheology& rheology, s
     compactFraction_
     (
         rheology.frictional() || coeffs.found("compactViscosityFraction")
-      ? coeffs.getOrDefaultBounded<double>("compactViscosityFraction", 0.02, 0.0, 0.2)
+      ? compactViscosityFraction(coeffs)
       : std::numeric_limits<double>::infinity()
     )
 {
