@@ -115,42 +115,24 @@ void BoundaryConditions::defaultDomain(const ParticleSet& initial)
 {
     Vector lo = Vector::Constant(std::numeric_limits<scalar>::max());
     Vector hi = Vector::Constant(std::numeric_limits<scalar>::lowest());
-    Vector wallLo = lo;
-    Vector wallHi = hi;
     for (size_t i = 0; i < initial.nReal(); ++i)
     {
         lo = lo.cwiseMin(initial.position[i]);
         hi = hi.cwiseMax(initial.position[i]);
-        if (initial.type[i] == boundary && isWall(initial.group[i]))
-        {
-            wallLo = wallLo.cwiseMin(initial.position[i]);
-            wallHi = wallHi.cwiseMax(initial.position[i]);
-        }
     }
     // The whole domain's bounds in a decomposed run: each rank holds a part of it.
-    std::vector<double> lows(2*dim), highs(2*dim);
-    for (int d = 0; d < dim; ++d)
-    {
-        lows[d] = lo[d];
-        lows[dim + d] = wallLo[d];
-        highs[d] = hi[d];
-        highs[dim + d] = wallHi[d];
-    }
+    std::vector<double> lows(lo.data(), lo.data() + dim), highs(hi.data(), hi.data() + dim);
     const Communicator& comm = Communicator::world();
     comm.min(lows);
     comm.max(highs);
     for (int d = 0; d < dim; ++d)
     {
         lo[d] = lows[d];
-        wallLo[d] = lows[dim + d];
         hi[d] = highs[d];
-        wallHi[d] = highs[dim + d];
     }
     const Vector size = (hi - lo).cwiseMax(Vector::Constant(1e-3));
     domainMin_ = lo - 0.5*size;
     domainMax_ = hi + 0.5*size;
-    wallMin_ = wallLo;
-    wallMax_ = wallHi;
 }
 
 void BoundaryConditions::applyVelocity(ParticleSet& particles, scalar t) const
@@ -233,30 +215,6 @@ long BoundaryConditions::escaped(const ParticleSet& particles) const
         }
     }
     return -1;
-}
-
-size_t BoundaryConditions::leaked(const ParticleSet& particles) const
-{
-    size_t count = 0;
-    for (size_t i = 0; i < particles.nReal(); ++i)
-    {
-        if (particles.type[i] != material) continue;
-        const Vector& x = particles.position[i];
-        bool outside = false;
-        for (int d = 0; d < dim; ++d)
-        {
-            if (halo_.periodic(d)) continue;
-            // The last direction is 'up': material above the walls has not
-            // leaked; nor has material on the open side of a symmetry plane.
-            const bool above = d == dim - 1;
-            const int side = halo_.symmetrySide(d);
-            const bool belowWalls = side != 1 && x[d] < wallMin_[d];
-            const bool beyondWalls = !above && side != -1 && x[d] > wallMax_[d];
-            if (belowWalls || beyondWalls) outside = true;
-        }
-        if (outside) ++count;
-    }
-    return count;
 }
 
 } // namespace gsph

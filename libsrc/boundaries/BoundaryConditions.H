@@ -40,9 +40,6 @@ public:
     //- Upper corner of the domain box.
     const Vector& domainMax() const { return domainMax_; }
 
-    //- Number of material particles outside the box spanned by the boundary particles.
-    size_t leaked(const ParticleSet& particles) const;
-
     //- Velocity of group g at time t (zero for groups without an entry).
     Vector groupVelocity(int g, scalar t) const;
 
@@ -73,10 +70,6 @@ private:
     Vector domainMin_ = Vector::Constant(-1e30);
     //- Upper corner of the domain box.
     Vector domainMax_ = Vector::Constant(1e30);
-    //- Lower corner of the box of the walls at the start.
-    Vector wallMin_ = Vector::Constant(-1e30);
-    //- Upper corner of the box of the walls at the start.
-    Vector wallMax_ = Vector::Constant(1e30);
 };
 
 } // namespace gsph

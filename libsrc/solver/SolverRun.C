@@ -91,6 +91,29 @@ void SolverRun::checkState() const
     Communicator::world().throwIfAnyFailed(reason, "time " + timeName(t_, 10));
 }
 
+void SolverRun::checkWalls() const
+{
+    const SphSystem& system = *case_.system;
+    const ParticleSet& p = system.particles();
+    const long through = system.throughWall();
+    std::string reason;
+    if (through >= 0)
+    {
+        std::ostringstream why;
+        why << std::setprecision(3) << "particle " << p.id[through] << " at " << show(p.position[through])
+            << " went through the wall of boundary group " << system.throughWallGroup(through)
+            << " at time " << timeName(t_, 10) << " (step " << step_ << "): it is within "
+            << WallLeakCheck::radiusFraction << " spacings of a wall particle behind the wall's "
+            << "surface layer, moving at " << p.velocity[through].norm() << " m/s (c0 = "
+            << system.eos().c0() << " m/s). Likely causes: ";
+        if (!system.schemes().wallContact) why << "the walls' contact turned off (wallContact no in system/sphSchemes), ";
+        why << "a sound speed too low for the speed the material hits the wall at (raise c0 "
+            << "in constant/physicalProperties), or a step too large (lower maxCo).";
+        reason = why.str();
+    }
+    Communicator::world().throwIfAnyFailed(reason, "time " + timeName(t_, 10));
+}
+
 std::string SolverRun::write()
 {
     Profiler::Scope timer(case_.system->profiler(), Profiler::output);
@@ -168,15 +191,13 @@ void SolverRun::logWrite(const std::string& name) const
     maxSpeed = comm.max(maxSpeed);
     const long movingAll = comm.sum(static_cast<long>(moving));
     const long material = comm.sum(static_cast<long>(p.nMaterial()));
-    const long leaked = comm.sum(static_cast<long>(case_.system->boundaries().leaked(p)));
     const double mass = comm.sum(p.materialMass());
     std::cout << "Time = " << timeName(t_, 10) << "\n"
               << "deltaT = " << deltaT_ << "  (limited by " << binding_ << "), step "
               << step_ << "\n"
               << "Kinetic energy = " << kinetic << " J  max speed = " << maxSpeed
               << " m/s  moving particles = " << movingAll << " of " << material << "\n"
-              << "Leaked particles = " << leaked
-              << "  material mass = " << std::setprecision(12) << mass
+              << "Material mass = " << std::setprecision(12) << mass
               << std::setprecision(6) << "\n"
               << "Writing time " << name << "\n"
               << app_.timesLine() << "\n\n" << std::flush;
@@ -268,7 +289,19 @@ int SolverRun::run()
 
     system.prepare(t_);
     system.computeRates();
+    const WallLeakCheck& leaks = system.leakCheck();
+    if (leaks.interiorCount() > 0)
+    {
+        std::cout << "Through-wall test: " << leaks.interiorCount() << " wall particles behind the walls' surface layers\n\n";
+    }
+    else if (comm.sum(static_cast<long>(p.nReal() - p.nMaterial())) > 0)
+    {
+        std::cout << "Warning: no wall is three or more layers of a lattice of the case's spacing thick, "
+                  << "so a particle that goes through a wall is not detected\n\n";
+    }
+    std::cout << std::flush;
     checkState();
+    checkWalls();
     if (vtk_ && vtk_->entries().empty()) write();
 
     std::string reason = "end time reached";
@@ -319,6 +352,7 @@ int SolverRun::run()
         // that time follow the uninterrupted run bit for bit.
         system.prepare(t_, writeNow);
         system.computeRates();
+        checkWalls();
         if (writeNow)
         {
             const std::string name = write();

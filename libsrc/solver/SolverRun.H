@@ -37,6 +37,10 @@ private:
     //- Throw with what, where and why if a field is not finite or a particle escaped.
     void checkState() const;
 
+    //- Stop (collectively) if a material particle went through a wall at the state
+    //- of the last computeRates(), naming it, the wall's group and the time.
+    void checkWalls() const;
+
     //- Print the per-write log block.
     void logWrite(const std::string& name) const;
 

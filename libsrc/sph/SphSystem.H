@@ -9,6 +9,7 @@
 #include "bodyForces/SidewallFriction.H"
 #include "boundaries/BoundaryConditions.H"
 #include "boundaries/WallBoundary.H"
+#include "boundaries/WallLeakCheck.H"
 #include "core/Profiler.H"
 #include "equationOfState/TaitEquationOfState.H"
 #include "kernels/Kernel.H"
@@ -81,6 +82,16 @@ public:
     //- Density rates of the real particles.
     const std::vector<scalar>& densityRate() const { return forces_.densityRate(); }
 
+    //- Index of the real material particle of lowest identity that has gone through a
+    //- wall at the state of the last computeRates() (WallLeakCheck), or -1.
+    long throughWall() const;
+
+    //- Group of the wall real particle i has gone through (0 if it has not).
+    int throughWallGroup(size_t i) const { return forces_.throughWall()[i]; }
+
+    //- The interior wall particles that the through-wall test looks for.
+    const WallLeakCheck& leakCheck() const { return leakCheck_; }
+
     //- Accelerations of the real particles (gravity included).
     const std::vector<Vector>& acceleration() const { return forces_.acceleration(); }
 
@@ -101,6 +112,9 @@ public:
 
     //- The equation of state.
     const TaitEquationOfState& eos() const { return eos_; }
+
+    //- The scheme.
+    const SphSchemes& schemes() const { return schemes_; }
 
     //- The boundary conditions.
     const BoundaryConditions& boundaries() const { return boundaries_; }
@@ -150,6 +164,8 @@ private:
     NeighbourSearch search_;
     //- What the wall particles present to the material.
     WallBoundary walls_;
+    //- The wall particles behind the walls' surface layers.
+    WallLeakCheck leakCheck_;
     //- The wall-velocity pass: the velocity each particle presents to the viscous terms.
     WallVelocityPass wallVelocity_;
     //- The friction pass: the side walls' and coulomb walls' bounds, and the walls' sums.

@@ -9,7 +9,13 @@
     domain; without the domain entry the same run goes on.
 (d) a viscous-limited step under Verlet (unstable for an explicit viscous
     term) gets a warning naming predictorCorrector; under the
-    predictor-corrector it does not."""
+    predictor-corrector it does not.
+(e) a block thrown at the floor at 8 m/s with c0 = 2 m/s (four times the
+    sound speed; the walls' contact on, as by default) goes through it: exit
+    1, the message names the particle, the wall's group and the time; the
+    last good time is complete. With c0 = 20 m/s the same block stays in the
+    tank to the same time, and so does (c)'s material that runs off the open
+    end of its floor and falls past it."""
 
 import math
 import os
@@ -147,6 +153,37 @@ def main():
             warning = [l for l in out.splitlines() if l.startswith("Warning:")]
             check(bool(warning) == warned and (not warned or "predictorCorrector" in warning[0]),
                   "(d) %s: %s" % (scheme, warning[0] if warning else "no warning"))
+
+        # (e) a block thrown at the floor faster than sound goes through it.
+        thrown = copy_case(base, top, "thrownBase")
+        gen = os.path.join(thrown, GEN)
+        with open(gen) as f:
+            text = f.read()
+        text = re.sub(r"column\s*\{[^}]*\}", "column { min (0.15 0.016); max (0.25 0.1); velocity (0 -8); }", text)
+        text = re.sub(r"\ngate\s*\{[^}]*\}", "\n", text)
+        with open(gen, "w") as f:
+            f.write(text)
+        bound = os.path.join(thrown, BOUND)
+        with open(bound) as f:
+            text = f.read()
+        with open(bound, "w") as f:
+            f.write(re.sub(r"\n\s*gate\s*\{[^}]*\}", "\n", text))
+        set_entry(thrown, CONTROL, "writeInterval", "0.002")
+        set_entry(thrown, CONTROL, "endTime", "0.02")
+        for c0, through in (("2", True), ("20", False)):
+            case = copy_case(thrown, top, "thrown_c0_" + c0)
+            set_entry(case, PHYS, "c0", c0)
+            run("particleGen", case)
+            rc, out = solve(case)
+            check("Through-wall test: " in out, "(e) c0 %s: the log names the through-wall test" % c0)
+            if through:
+                failed_at = check_stopped(case, out, rc, "(e) c0 2, thrown at 8 m/s",
+                                          ["went through the wall of boundary group 1", "raise c0"])
+                check(float(times(case)[-1]) > 0, "(e) it wrote good times before it failed at %g" % failed_at)
+            else:
+                check(rc == 0 and out.rstrip().endswith("End") and times(case)[-1] == "0.02",
+                      "(e) c0 20: the block stays in the tank to 0.02 s (exit %s%s)"
+                      % (rc, ": " + " | ".join(fatal_part(out).splitlines()[1:3]).strip() if rc else ""))
 
         print("failures test took %.1f s" % (time.time() - started))
         report_problems()

@@ -56,10 +56,12 @@ def decompose_dict(case, ranks, method, extra=""):
 
 
 def log_sums(out):
-    """The last written time's leaked particles, material particles and material mass from a log."""
-    leaked, mass = re.findall(r"Leaked particles = (\d+)  material mass = ([0-9.eE+-]+)", out)[-1]
+    """The interior wall particles of the through-wall test (found on each rank, joined over
+    the ranks), and the last written time's material particles and material mass, from a log."""
+    interior = re.search(r"Through-wall test: (\d+) wall particles", out).group(1)
+    mass = re.findall(r"Material mass = ([0-9.eE+-]+)", out)[-1]
     material = re.findall(r"moving particles = \d+ of (\d+)", out)[-1]
-    return int(leaked), int(material), float(mass)
+    return int(interior), int(material), float(mass)
 
 
 def by_id(fields):
@@ -134,7 +136,7 @@ def main():
             check(log.count("Summary") == 1, "%s: one log (the master's)" % label)
             sums = log_sums(log)
             check(sums[:2] == serial_sums[:2] and abs(sums[2] - serial_sums[2]) <= 1e-12 * serial_sums[2],
-                  "%s: the log's sums over the ranks are the serial run's (leaked, material count, mass: %s, %s)"
+                  "%s: the log's sums over the ranks are the serial run's (interior wall particles, material count, mass: %s, %s)"
                   % (label, sums, serial_sums))
             check(times(os.path.join(case, "processor0"))[-1] == END, "%s: reached endTime" % label)
             run("reconstructPar", case)

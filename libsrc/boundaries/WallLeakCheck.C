@@ -1,0 +1,65 @@
+#include "boundaries/WallLeakCheck.H"
+
+#include "neighbours/NeighbourList.H"
+#include "neighbours/NeighbourLoop.H"
+#include "parallel/Communicator.H"
+#include "particles/ParticleSet.H"
+#include "particles/ParticleType.H"
+
+#include <algorithm>
+
+namespace gsph
+{
+
+void WallLeakCheck::classify(const ParticleSet& particles, const NeighbourList& list, scalar spacing)
+{
+    const size_t nReal = particles.nReal();
+    const int* type = particles.type.data();
+    // The lattice shell of a wall particle: 3^dim - 1 partners from dx to
+    // sqrt(dim) dx; none closer (a finer or irregular wall has no interior).
+    int shell = 1;
+    for (int d = 0; d < dim; ++d) shell *= 3;
+    --shell;
+    const scalar outer2 = 1.0201*dim*spacing*spacing;
+    const scalar inner2 = 0.9801*spacing*spacing;
+    std::vector<int> partners(nReal, 0);
+    std::vector<char> tooClose(nReal, 0);
+    for (size_t i = 0; i < nReal; ++i)
+    {
+        if (type[i] != boundary) continue;
+        forEachPair(list, particles.position.data(), outer2, i, [&](int j, const Vector&, scalar r2)
+        {
+            if (type[j] != boundary) return;
+            const bool close = r2 < inner2;
+            ++partners[i];
+            tooClose[i] |= close;
+            if (static_cast<size_t>(j) < nReal)
+            {
+                ++partners[j];
+                tooClose[j] |= close;
+            }
+        });
+    }
+
+    long largestId = 0;
+    for (size_t i = 0; i < nReal; ++i) largestId = std::max(largestId, static_cast<long>(particles.id[i]));
+    const Communicator& comm = Communicator::world();
+    largestId = comm.max(largestId);
+    std::vector<double> interior(static_cast<size_t>(largestId) + 1, 0.0);
+    for (size_t i = 0; i < nReal; ++i)
+    {
+        if (type[i] == boundary && partners[i] == shell && !tooClose[i]) interior[particles.id[i]] = 1;
+    }
+    comm.max(interior);
+
+    interior_.assign(interior.size(), 0);
+    count_ = 0;
+    for (size_t k = 0; k < interior.size(); ++k)
+    {
+        interior_[k] = interior[k] > 0;
+        count_ += interior_[k];
+    }
+    classified_ = true;
+}
+
+} // namespace gsph

@@ -1,0 +1,205 @@
+// The through-wall test (WallLeakCheck and the force pass's marks): which wall
+// particles are interior, counted by hand for a tank of three-layer walls and
+// for a periodic floor; material where it belongs (beside a wall, at the
+// corner, run off the open end of a floor) is never marked, and material
+// that has crossed a wall's surface layer is, with that wall's group,
+// whether the walls' contact is on or off. Walls of two layers have no
+// interior, and the test is off for them.
+
+#include "boundaries/BoundaryConditions.H"
+#include "equationOfState/TaitEquationOfState.H"
+#include "io/Dictionary.H"
+#include "particles/ParticleSet.H"
+#include "particles/ParticleType.H"
+#include "sph/SphSchemes.H"
+#include "sph/SphSystem.H"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+// Everything in its own namespace: the unit tests compile as a unity build.
+namespace wallLeakCheckTest
+{
+
+namespace
+{
+
+using gsph::dim;
+using gsph::ParticleSet;
+using gsph::scalar;
+using gsph::Vector;
+
+constexpr scalar dx = 0.01;
+constexpr scalar rho0 = 1000;
+
+//- A point at x along the floor and y up.
+Vector at(scalar x, scalar y)
+{
+    Vector p = Vector::Zero();
+    p[0] = x*dx;
+    p[dim - 1] = y*dx;
+    return p;
+}
+
+//- Particles added one by one, in spacings.
+struct Scene
+{
+    //- Positions (m).
+    std::vector<Vector> position;
+    //- Types.
+    std::vector<int> type;
+    //- Groups.
+    std::vector<int> group;
+
+    //- Add a particle at (x, y) spacings of type t in group g.
+    void add(scalar x, scalar y, int t, int g)
+    {
+        position.push_back(at(x, y));
+        type.push_back(t);
+        group.push_back(g);
+    }
+
+    //- A tank nx wide and ny high with walls of the given layers on its left
+    //- (group 2), bottom and right (group 1), grown at the corners as particleGen grows them.
+    void addTank(int nx, int ny, int layers, bool right = true)
+    {
+        for (int a = -layers; a < nx + (right ? layers : 0); ++a)
+        {
+            for (int b = -layers; b < ny; ++b)
+            {
+                if (a >= 0 && a < nx && b >= 0) continue;
+                add(a + 0.5, b + 0.5, gsph::boundary, a < 0 && b >= 0 ? 2 : 1);
+            }
+        }
+    }
+
+    //- The particle set (at rest, rho0, a spacing's volume each).
+    ParticleSet particles() const
+    {
+        ParticleSet p;
+        p.resize(position.size());
+        for (size_t k = 0; k < position.size(); ++k)
+        {
+            p.position[k] = position[k];
+            p.velocity[k] = Vector::Zero();
+            p.density[k] = rho0;
+            p.mass[k] = rho0*dx*dx;
+            p.type[k] = type[k];
+            p.group[k] = group[k];
+            p.id[k] = static_cast<int>(k);
+        }
+        return p;
+    }
+};
+
+//- The scene as a system (no viscous term, the given contact), prepared and with its rates.
+std::unique_ptr<gsph::SphSystem> prepared(const Scene& scene, bool contact, const std::string& boundaries = "")
+{
+    gsph::SphSchemes schemes;
+    schemes.viscous = gsph::SphSchemes::Viscous::none;
+    schemes.wallContact = contact;
+    const ParticleSet p = scene.particles();
+    const gsph::Dictionary dict = boundaries.empty()
+        ? gsph::Dictionary::empty("boundaryProperties")
+        : gsph::Dictionary::readString(boundaries, "boundaryProperties");
+    gsph::BoundaryConditions bc(dict, p);
+    Vector gravity = Vector::Zero();
+    gravity[dim - 1] = -9.81;
+    auto system = std::make_unique<gsph::SphSystem>
+    (
+        p, schemes, dx, gsph::TaitEquationOfState(rho0, 20, 7), gravity, nullptr, nullptr, std::move(bc)
+    );
+    system->prepare(0, true);
+    system->computeRates();
+    return system;
+}
+
+//- The group each material particle is marked with, by id (0: not marked).
+std::vector<int> marks(const gsph::SphSystem& system, size_t n)
+{
+    std::vector<int> byId(n, -1);
+    const ParticleSet& p = system.particles();
+    for (size_t i = 0; i < p.nReal(); ++i)
+    {
+        if (p.type[i] == gsph::material) byId[p.id[i]] = system.throughWallGroup(i);
+    }
+    return byId;
+}
+
+} // namespace
+
+// 3 layers on the left, bottom and right of a tank 6 x 4: the middle column of
+// each side wall from the corner row up to one below its top (5 each), the
+// middle row of the floor across the whole width grown at both ends (10), less
+// the two corners the columns hold.
+TEST(WallLeakCheck, InteriorIsTheMiddleLayerOfEachWall)
+{
+    Scene scene;
+    scene.addTank(6, 4, 3);
+    scene.add(3.5, 2.5, gsph::material, 0);
+    const auto system = prepared(scene, true);
+    EXPECT_EQ(system->leakCheck().interiorCount(), 5 + 5 + 10 - 2);
+    EXPECT_EQ(system->throughWall(), -1);
+}
+
+// A floor periodic along x: no ends, so the whole middle row is interior.
+TEST(WallLeakCheck, PeriodicFloorHasNoEnds)
+{
+    Scene scene;
+    for (int a = 0; a < 8; ++a)
+    {
+        for (int b = -3; b < 0; ++b) scene.add(a + 0.5, b + 0.5, gsph::boundary, 1);
+        scene.add(a + 0.5, 0.5, gsph::material, 0);
+    }
+    const auto system = prepared(scene, true, "periodic { x (0 0.08); }");
+    EXPECT_EQ(system->leakCheck().interiorCount(), 8);
+    EXPECT_EQ(system->throughWall(), -1);
+}
+
+// Material where it belongs is not marked: half a spacing off the floor and
+// the left wall, pressed into the corner (a quarter spacing off both), and
+// run off the open right end of a floor and fallen below it. Material that
+// crossed the surface layer is marked with its wall's group, with the contact
+// on or off: into the floor between its first two layers, into the left wall
+// half a spacing behind its surface layer, and into the left wall's middle layer itself.
+TEST(WallLeakCheck, MarksOnlyMaterialThroughTheSurfaceLayer)
+{
+    for (const bool contact : {true, false})
+    {
+        Scene scene;
+        scene.addTank(6, 5, 3, false);
+        const size_t first = scene.position.size();
+        scene.add(3.5, 0.5, gsph::material, 0);     // on the floor
+        scene.add(0.5, 3.5, gsph::material, 0);     // against the left wall
+        scene.add(0.25, 0.25, gsph::material, 0);   // in the corner
+        scene.add(6.6, -1.5, gsph::material, 0);    // off the open end, below the floor's top
+        scene.add(2.5, -1.0, gsph::material, 0);    // in the floor
+        scene.add(-1.0, 2.0, gsph::material, 0);    // in the left wall
+        scene.add(-1.4, 3.5, gsph::material, 0);    // at a particle of the left wall's middle layer
+        const auto system = prepared(scene, contact);
+        const auto byId = marks(*system, scene.position.size());
+        const std::vector<int> expected{0, 0, 0, 0, 1, 2, 2};
+        for (size_t k = 0; k < expected.size(); ++k)
+        {
+            EXPECT_EQ(byId[first + k], expected[k]) << "material particle " << k << ", contact " << contact;
+        }
+        ASSERT_GE(system->throughWall(), 0);
+        EXPECT_EQ(static_cast<size_t>(system->particles().id[system->throughWall()]), first + 4)
+            << "the lowest identity marked";
+    }
+}
+
+// Walls of two layers have no interior, so the test is off and marks nothing.
+TEST(WallLeakCheck, TwoLayersHaveNoInterior)
+{
+    Scene scene;
+    scene.addTank(6, 4, 2);
+    scene.add(2.5, -1.0, gsph::material, 0);
+    const auto system = prepared(scene, false);
+    EXPECT_EQ(system->leakCheck().interiorCount(), 0);
+    EXPECT_EQ(system->throughWall(), -1);
+}
+
+} // namespace wallLeakCheckTest
