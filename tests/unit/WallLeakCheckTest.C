@@ -4,7 +4,9 @@
 // corner, run off the open end of a floor) is never marked, and material
 // that has crossed a wall's surface layer is, with that wall's group,
 // whether the walls' contact is on or off. Walls of two layers have no
-// interior, and the test is off for them.
+// interior, and the test is off for them. In 3D each scene is extruded over
+// six spacings of a periodic y (twice the search width), so every count is
+// six times the 2D one.
 
 #include "boundaries/BoundaryConditions.H"
 #include "equationOfState/TaitEquationOfState.H"
@@ -17,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 // Everything in its own namespace: the unit tests compile as a unity build.
@@ -34,10 +37,16 @@ using gsph::Vector;
 constexpr scalar dx = 0.01;
 constexpr scalar rho0 = 1000;
 
-//- A point at x along the floor and y up.
-Vector at(scalar x, scalar y)
+//- Copies of the scene across a periodic y in 3D (one in 2D).
+constexpr int across = dim == 3 ? 6 : 1;
+
+//- The periodic y of a 3D scene (nothing in 2D).
+const std::string acrossPeriodic = dim == 3 ? " y (0 0.06);" : "";
+
+//- A point at x along the floor, copy k across and y up (spacings).
+Vector at(scalar x, int k, scalar y)
 {
-    Vector p = Vector::Zero();
+    Vector p = Vector::Constant((k + 0.5)*dx);
     p[0] = x*dx;
     p[dim - 1] = y*dx;
     return p;
@@ -53,12 +62,15 @@ struct Scene
     //- Groups.
     std::vector<int> group;
 
-    //- Add a particle at (x, y) spacings of type t in group g.
+    //- Add a particle at (x, y) spacings of type t in group g (its copies across in 3D, in order).
     void add(scalar x, scalar y, int t, int g)
     {
-        position.push_back(at(x, y));
-        type.push_back(t);
-        group.push_back(g);
+        for (int k = 0; k < across; ++k)
+        {
+            position.push_back(at(x, k, y));
+            type.push_back(t);
+            group.push_back(g);
+        }
     }
 
     //- A tank nx wide and ny high with walls of the given layers on its left
@@ -95,8 +107,10 @@ struct Scene
 };
 
 //- The scene as a system (no viscous term, the given contact), prepared and with its rates.
-std::unique_ptr<gsph::SphSystem> prepared(const Scene& scene, bool contact, const std::string& boundaries = "")
+std::unique_ptr<gsph::SphSystem> prepared(const Scene& scene, bool contact, const std::string& periodic = "")
 {
+    const std::string directions = periodic + acrossPeriodic;
+    const std::string boundaries = directions.empty() ? "" : "periodic {" + directions + " }";
     gsph::SphSchemes schemes;
     schemes.viscous = gsph::SphSchemes::Viscous::none;
     schemes.wallContact = contact;
@@ -140,7 +154,7 @@ TEST(WallLeakCheck, InteriorIsTheMiddleLayerOfEachWall)
     scene.addTank(6, 4, 3);
     scene.add(3.5, 2.5, gsph::material, 0);
     const auto system = prepared(scene, true);
-    EXPECT_EQ(system->leakCheck().interiorCount(), 5 + 5 + 10 - 2);
+    EXPECT_EQ(system->leakCheck().interiorCount(), (5 + 5 + 10 - 2)*across);
     EXPECT_EQ(system->throughWall(), -1);
 }
 
@@ -153,8 +167,8 @@ TEST(WallLeakCheck, PeriodicFloorHasNoEnds)
         for (int b = -3; b < 0; ++b) scene.add(a + 0.5, b + 0.5, gsph::boundary, 1);
         scene.add(a + 0.5, 0.5, gsph::material, 0);
     }
-    const auto system = prepared(scene, true, "periodic { x (0 0.08); }");
-    EXPECT_EQ(system->leakCheck().interiorCount(), 8);
+    const auto system = prepared(scene, true, " x (0 0.08);");
+    EXPECT_EQ(system->leakCheck().interiorCount(), 8*across);
     EXPECT_EQ(system->throughWall(), -1);
 }
 
@@ -181,12 +195,12 @@ TEST(WallLeakCheck, MarksOnlyMaterialThroughTheSurfaceLayer)
         const auto system = prepared(scene, contact);
         const auto byId = marks(*system, scene.position.size());
         const std::vector<int> expected{0, 0, 0, 0, 1, 2, 2};
-        for (size_t k = 0; k < expected.size(); ++k)
+        for (size_t k = 0; k < expected.size()*across; ++k)
         {
-            EXPECT_EQ(byId[first + k], expected[k]) << "material particle " << k << ", contact " << contact;
+            EXPECT_EQ(byId[first + k], expected[k/across]) << "material particle " << k << ", contact " << contact;
         }
         ASSERT_GE(system->throughWall(), 0);
-        EXPECT_EQ(static_cast<size_t>(system->particles().id[system->throughWall()]), first + 4)
+        EXPECT_EQ(static_cast<size_t>(system->particles().id[system->throughWall()]), first + 4*across)
             << "the lowest identity marked";
     }
 }
