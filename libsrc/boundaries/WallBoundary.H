@@ -29,6 +29,9 @@ public:
     //- Number of wall-material pairs listed.
     size_t pairs() const { return partners_.size(); }
 
+    //- Each real wall particle's material partners (halo copies included).
+    const WallNeighbourList& partners() const { return partners_; }
+
     //- For every real wall particle w: p_w = sum_f W (p_f + rho_f g.(x_w - x_f)) / sum_f W
     //- (walls at rest or moving at constant speed), clipped at 0; 0 out of the material's reach.
     void pressure

@@ -2,6 +2,7 @@
 
 #include "neighbours/NeighbourList.H"
 #include "neighbours/NeighbourLoop.H"
+#include "neighbours/WallNeighbourList.H"
 #include "parallel/Communicator.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
@@ -60,6 +61,37 @@ void WallLeakCheck::classify(const ParticleSet& particles, const NeighbourList& 
         count_ += interior_[k];
     }
     classified_ = true;
+}
+
+void WallLeakCheck::index(const ParticleSet& particles)
+{
+    interiorIndex_.clear();
+    if (count_ == 0) return;
+    for (size_t i = 0; i < particles.nReal(); ++i)
+    {
+        if (particles.type[i] == boundary && interior_[particles.id[i]]) interiorIndex_.push_back(static_cast<int>(i));
+    }
+}
+
+WallLeakCheck::Through WallLeakCheck::find
+(
+    const ParticleSet& particles,
+    const WallNeighbourList& partners,
+    scalar spacing
+) const
+{
+    // Serial: a few partners of a tenth of the particles, cheaper than a parallel region.
+    Through through;
+    const scalar radius2 = radiusFraction*radiusFraction*spacing*spacing;
+    const int* id = particles.id.data();
+    for (const int w : interiorIndex_)
+    {
+        forEachPair(partners, particles.position.data(), radius2, w, [&](int f, const Vector&, scalar)
+        {
+            if (through.particle < 0 || id[f] < id[through.particle]) through = {f, particles.group[w]};
+        });
+    }
+    return through;
 }
 
 } // namespace gsph

@@ -9,10 +9,14 @@
 // surface layer, and so 1.5 dx or more from the layer behind it; a particle
 // that crosses the surface layer passes within dx/2 (2D) or dx/sqrt(2) (3D)
 // of an interior particle, inside the test radius of 0.75 dx, whatever its
-// path. Material that runs off the end of an open wall never meets an
-// interior particle. Found once, at the first neighbour rebuild, by the
+// path, and so stays inside that radius over half a spacing of its path
+// or more: testing whenever the fastest material and wall particles may have
+// closed a quarter of a spacing catches it. Material that runs off the end
+// of an open wall never meets an interior particle. Found once, at the first neighbour rebuild, by the
 // particles' permanent identity, so it holds through reordering, migration
-// between ranks and the rigid motion of a gate.
+// between ranks and the rigid motion of a gate. The test itself visits the
+// interior wall particles' material partners (WallNeighbourList), outside
+// the force pass.
 
 #include "core/Dimension.H"
 
@@ -23,6 +27,7 @@ namespace gsph
 
 class NeighbourList;
 class ParticleSet;
+class WallNeighbourList;
 
 //- The interior wall particles by identity.
 class WallLeakCheck
@@ -35,19 +40,39 @@ public:
     //- True once classify() has run.
     bool classified() const { return classified_; }
 
+    //- List the real interior wall particles by index; after each neighbour rebuild.
+    void index(const ParticleSet& particles);
+
     //- Number of interior wall particles over all ranks (zero for walls thinner than three layers).
     long interiorCount() const { return count_; }
 
-    //- Per particle identity: 1 for an interior wall particle; null if there is none.
-    const char* interiorById() const { return count_ > 0 ? interior_.data() : nullptr; }
+    //- A material particle that has gone through a wall, and the wall's group.
+    struct Through
+    {
+        //- Its index (a halo copy's if only a copy is near the wall); -1 for none.
+        long particle = -1;
+        //- Boundary group of the interior wall particle it is at.
+        int group = 0;
+    };
+
+    //- The material particle of lowest identity within radiusFraction spacings of
+    //- an interior wall particle (partners: each real wall particle's material partners).
+    Through find(const ParticleSet& particles, const WallNeighbourList& partners, scalar spacing) const;
 
     //- Distance, in spacings, within which material at an interior wall particle has gone
     //- through the wall's surface (the walls' contact radius, ForcePass::wallContactFraction).
     static constexpr scalar radiusFraction = 0.75;
 
+    //- Distance, in spacings, material may close on a wall between two tests: half the
+    //- shortest chord of the test's ball that a crossing path can cut (2 sqrt(0.75^2 - 1/2) dx
+    //- in 3D, where the path passes dx/sqrt(2) from the particle; 1.1 dx in 2D).
+    static constexpr scalar checkDistanceFraction = 0.25;
+
 private:
     //- 1 for an interior wall particle, by identity.
     std::vector<char> interior_;
+    //- Indices of the real interior wall particles, as of the last index().
+    std::vector<int> interiorIndex_;
     //- Number of interior wall particles over all ranks.
     long count_ = 0;
     //- True once classify() has run.

@@ -91,20 +91,22 @@ void SolverRun::checkState() const
     Communicator::world().throwIfAnyFailed(reason, "time " + timeName(t_, 10));
 }
 
-void SolverRun::checkWalls() const
+void SolverRun::checkWalls()
 {
+    travelledSinceWallCheck_ = 0;
     const SphSystem& system = *case_.system;
     const ParticleSet& p = system.particles();
-    const long through = system.throughWall();
+    const WallLeakCheck::Through through = system.throughWall();
     std::string reason;
-    if (through >= 0)
+    if (through.particle >= 0)
     {
+        const size_t i = static_cast<size_t>(through.particle);
         std::ostringstream why;
-        why << std::setprecision(3) << "particle " << p.id[through] << " at " << show(p.position[through])
-            << " went through the wall of boundary group " << system.throughWallGroup(through)
+        why << std::setprecision(3) << "particle " << p.id[i] << " at " << show(p.position[i])
+            << " went through the wall of boundary group " << through.group
             << " at time " << timeName(t_, 10) << " (step " << step_ << "): it is within "
             << WallLeakCheck::radiusFraction << " spacings of a wall particle behind the wall's "
-            << "surface layer, moving at " << p.velocity[through].norm() << " m/s (c0 = "
+            << "surface layer, moving at " << p.velocity[i].norm() << " m/s (c0 = "
             << system.eos().c0() << " m/s). Likely causes: ";
         if (!system.schemes().wallContact) why << "the walls' contact turned off (wallContact no in system/sphSchemes), ";
         why << "a sound speed too low for the speed the material hits the wall at (raise c0 "
@@ -337,11 +339,15 @@ int SolverRun::run()
         checkState();
 
         scalar maxSpeed = 0;
+        scalar maxWallSpeed = 0;
         for (size_t i = 0; i < p.nReal(); ++i)
         {
-            if (p.type[i] == material) maxSpeed = std::max(maxSpeed, p.velocity[i].norm());
+            scalar& fastest = p.type[i] == material ? maxSpeed : maxWallSpeed;
+            fastest = std::max(fastest, p.velocity[i].norm());
         }
         maxSpeed = comm.max(maxSpeed);
+        // No material particle has moved further than this against a wall since the last test.
+        travelledSinceWallCheck_ += (maxSpeed + comm.max(maxWallSpeed))*deltaT_;
         const bool atRest = case_.rest.update(t_, maxSpeed);
         const bool stop = comm.any(StopSignal::requested());
         if (atRest) reason = "the material came to rest";
@@ -352,7 +358,10 @@ int SolverRun::run()
         // that time follow the uninterrupted run bit for bit.
         system.prepare(t_, writeNow);
         system.computeRates();
-        checkWalls();
+        if (writeNow || travelledSinceWallCheck_ >= WallLeakCheck::checkDistanceFraction*system.h()/system.schemes().hFactor)
+        {
+            checkWalls();
+        }
         if (writeNow)
         {
             const std::string name = write();

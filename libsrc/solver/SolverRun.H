@@ -39,7 +39,7 @@ private:
 
     //- Stop (collectively) if a material particle went through a wall at the state
     //- of the last computeRates(), naming it, the wall's group and the time.
-    void checkWalls() const;
+    void checkWalls();
 
     //- Print the per-write log block.
     void logWrite(const std::string& name) const;
@@ -65,6 +65,8 @@ private:
     scalar deltaT_ = 0;
     //- The limit that set it.
     std::string binding_ = "none";
+    //- The largest distance material and walls have closed since the last through-wall test.
+    scalar travelledSinceWallCheck_ = 0;
     //- Whether the log has warned that the viscous limit binds under a scheme unstable for it.
     bool warnedViscousLimit_ = false;
     //- Written time names, oldest first (for purgeWrite).

@@ -102,20 +102,13 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
     // The walls' contact (README, Method), if the scheme has it: within
     // wallContactFraction of a spacing of a wall particle, a stiffness (c0/r0)^2,
     // the acceleration the material's own equation of state would give that compression.
-    // The same radius marks material at an interior wall particle (WallLeakCheck).
     const scalar contactRadius = wallContactFraction*h/schemes_.hFactor;
-    const char* interiorWall = in.interiorWallById;
-    const scalar near2 = schemes_.wallContact || interiorWall ? contactRadius*contactRadius : 0;
-    const bool contact = schemes_.wallContact;
+    const scalar contact2 = schemes_.wallContact ? contactRadius*contactRadius : 0;
     const scalar contactStiffness = eos_.c0()*eos_.c0()/(contactRadius*contactRadius);
-    const int* id = particles.id.data();
-    const int* group = particles.group.data();
 
     densityRate_.resize(nReal);
     acceleration_.resize(nReal);
     muMax_.resize(nReal);
-    throughWall_.assign(nReal, 0);
-    int* throughWallOf = throughWall_.data();
     // Raw pointers: the pair loop keeps them in registers.
     const scalar* pOverRho2 = in.pressures.pOverRho2().data();
     const scalar* soundSpeed = in.pressures.soundSpeed().data();
@@ -198,16 +191,11 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
             // particle out along r_ij (push: on i, or minus it on j, the real
             // material particle when i is the wall).
             Vector push = Vector::Zero();
-            if (materialI != materialJ && r2 < near2)
+            if (materialI != materialJ && r2 < contact2)
             {
-                if (contact)
-                {
-                    push = pair::wallContact(contactStiffness, contactRadius, rij, r2);
-                    if (materialI) acc += push;
-                    else accOf[j] -= push;
-                }
-                const int wall = materialI ? j : static_cast<int>(i);
-                if (interiorWall && interiorWall[id[wall]]) throughWallOf[materialI ? i : j] = group[wall];
+                push = pair::wallContact(contactStiffness, contactRadius, rij, r2);
+                if (materialI) acc += push;
+                else accOf[j] -= push;
             }
             // Viscous terms see walls through their extrapolated velocity.
             const Vector vijViscous = viscous ? Vector(vvi - wallVelocity[j]) : vij;

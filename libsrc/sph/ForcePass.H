@@ -5,10 +5,8 @@
 // laminar viscosity, artificial viscosity, gravity), and its largest
 // h |v_ij . r_ij| / r_ij^2 (eq 22) for the step; with the walls' contact, a wall
 // particle closer to a material particle than wallContactFraction of a spacing
-// pushes it out (where the pressure is too low to hold it, at a free surface),
-// and a material particle that close to an interior wall particle (one behind the
-// wall's surface layer, WallLeakCheck) is marked as gone through the wall; with
-// coulomb walls it also sums what FrictionBounds needs. The pair loop is
+// pushes it out (where the pressure is too low to hold it, at a free surface);
+// with coulomb walls it also sums what FrictionBounds needs. The pair loop is
 // compiled once per combination of the terms the scheme switches on: a term that
 // is off costs nothing (the contact, off, one distance test per material-wall pair).
 
@@ -61,8 +59,6 @@ public:
         const NeighbourhoodGeometry& geometry;
         //- The stress pass (null unless the scheme uses the stress tensor).
         const StressPass* stress;
-        //- 1 for an interior wall particle, by particle identity (null: no wall has an interior).
-        const char* interiorWallById;
     };
 
     //- Density rates, accelerations (gravity included, zero for walls) and eq
@@ -77,10 +73,6 @@ public:
 
     //- Largest |h v_ij . r_ij / r_ij^2| of each real particle (eq 22).
     const std::vector<scalar>& muMax() const { return muMax_; }
-
-    //- For each real material particle within the contact radius of an interior
-    //- wall particle, that wall particle's group; 0 for every other particle.
-    const std::vector<int>& throughWall() const { return throughWall_; }
 
     //- Distance, in spacings, below which a wall particle pushes a material particle out:
     //- below the closest approach of the material to a wall at rest (about a spacing),
@@ -118,8 +110,6 @@ private:
     std::vector<Vector> acceleration_;
     //- Largest |h v_ij . r_ij / r_ij^2| of each particle (eq 22).
     std::vector<scalar> muMax_;
-    //- Group of the interior wall particle each real material particle is at (0 for none).
-    std::vector<int> throughWall_;
 };
 
 } // namespace gsph

@@ -99,7 +99,11 @@ void SphSystem::rebuildNeighbours()
 {
     search_.rebuild(particles_, boundaries_.halo(), domain_.get());
     if (!leakCheck_.classified()) leakCheck_.classify(particles_, search_.list(), h_/schemes_.hFactor);
-    if (needsWallPartners()) walls_.build(search_.list(), particles_.type.data(), particles_.nReal());
+    leakCheck_.index(particles_);
+    if (needsWallPartners() || leakCheck_.interiorCount() > 0)
+    {
+        walls_.build(search_.list(), particles_.type.data(), particles_.nReal());
+    }
     friction_.markWalls(particles_, boundaries_);
     wallVelocity_.classify(particles_, friction_.wallMu());
 }
@@ -134,24 +138,15 @@ void SphSystem::computeRates()
     if (stress_) stress_->compute(particles_, pressures_.pressure(), geometry_, walls_);
     forces_.compute
     (
-        {
-            particles_, search_, table_, pressures_, wallVelocity_.velocity(), geometry_, stress_.get(),
-            leakCheck_.interiorById()
-        },
+        {particles_, search_, table_, pressures_, wallVelocity_.velocity(), geometry_, stress_.get()},
         friction_, boundaries_.anyCoulombWall()
     );
     friction_.setSidewalls(particles_, pressures_.pressure(), stress_.get());
 }
 
-long SphSystem::throughWall() const
+WallLeakCheck::Through SphSystem::throughWall() const
 {
-    const std::vector<int>& through = forces_.throughWall();
-    long first = -1;
-    for (size_t i = 0; i < through.size(); ++i)
-    {
-        if (through[i] && (first < 0 || particles_.id[i] < particles_.id[first])) first = static_cast<long>(i);
-    }
-    return first;
+    return leakCheck_.find(particles_, walls_.partners(), h_/schemes_.hFactor);
 }
 
 TimeStepLimits SphSystem::limits() const

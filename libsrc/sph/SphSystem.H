@@ -82,12 +82,9 @@ public:
     //- Density rates of the real particles.
     const std::vector<scalar>& densityRate() const { return forces_.densityRate(); }
 
-    //- Index of the real material particle of lowest identity that has gone through a
-    //- wall at the state of the last computeRates() (WallLeakCheck), or -1.
-    long throughWall() const;
-
-    //- Group of the wall real particle i has gone through (0 if it has not).
-    int throughWallGroup(size_t i) const { return forces_.throughWall()[i]; }
+    //- The material particle of lowest identity that has gone through a wall now
+    //- (WallLeakCheck), and the wall's group.
+    WallLeakCheck::Through throughWall() const;
 
     //- The interior wall particles that the through-wall test looks for.
     const WallLeakCheck& leakCheck() const { return leakCheck_; }

@@ -1,7 +1,7 @@
-// The through-wall test (WallLeakCheck and the force pass's marks): which wall
+// The through-wall test (WallLeakCheck, through SphSystem): which wall
 // particles are interior, counted by hand for a tank of three-layer walls and
 // for a periodic floor; material where it belongs (beside a wall, at the
-// corner, run off the open end of a floor) is never marked, and material
+// corner, run off the open end of a floor) is never found, and material
 // that has crossed a wall's surface layer is, with that wall's group,
 // whether the walls' contact is on or off. Walls of two layers have no
 // interior, and the test is off for them. In 3D each scene is extruded over
@@ -20,6 +20,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 // Everything in its own namespace: the unit tests compile as a unity build.
@@ -130,16 +131,11 @@ std::unique_ptr<gsph::SphSystem> prepared(const Scene& scene, bool contact, cons
     return system;
 }
 
-//- The group each material particle is marked with, by id (0: not marked).
-std::vector<int> marks(const gsph::SphSystem& system, size_t n)
+//- The identity and wall group of the particle the test finds, (-1, 0) for none.
+std::pair<int, int> found(const gsph::SphSystem& system)
 {
-    std::vector<int> byId(n, -1);
-    const ParticleSet& p = system.particles();
-    for (size_t i = 0; i < p.nReal(); ++i)
-    {
-        if (p.type[i] == gsph::material) byId[p.id[i]] = system.throughWallGroup(i);
-    }
-    return byId;
+    const auto through = system.throughWall();
+    return {through.particle < 0 ? -1 : system.particles().id[through.particle], through.group};
 }
 
 } // namespace
@@ -155,7 +151,7 @@ TEST(WallLeakCheck, InteriorIsTheMiddleLayerOfEachWall)
     scene.add(3.5, 2.5, gsph::material, 0);
     const auto system = prepared(scene, true);
     EXPECT_EQ(system->leakCheck().interiorCount(), (5 + 5 + 10 - 2)*across);
-    EXPECT_EQ(system->throughWall(), -1);
+    EXPECT_EQ(found(*system).first, -1);
 }
 
 // A floor periodic along x: no ends, so the whole middle row is interior.
@@ -169,39 +165,41 @@ TEST(WallLeakCheck, PeriodicFloorHasNoEnds)
     }
     const auto system = prepared(scene, true, " x (0 0.08);");
     EXPECT_EQ(system->leakCheck().interiorCount(), 8*across);
-    EXPECT_EQ(system->throughWall(), -1);
+    EXPECT_EQ(found(*system).first, -1);
 }
 
-// Material where it belongs is not marked: half a spacing off the floor and
+// Material where it belongs is not found: half a spacing off the floor and
 // the left wall, pressed into the corner (a quarter spacing off both), and
 // run off the open right end of a floor and fallen below it. Material that
-// crossed the surface layer is marked with its wall's group, with the contact
+// crossed the surface layer is found with its wall's group, with the contact
 // on or off: into the floor between its first two layers, into the left wall
-// half a spacing behind its surface layer, and into the left wall's middle layer itself.
-TEST(WallLeakCheck, MarksOnlyMaterialThroughTheSurfaceLayer)
+// half a spacing behind its surface layer, and at a particle of the left
+// wall's middle layer. With several through, the lowest identity is named.
+TEST(WallLeakCheck, FindsOnlyMaterialThroughTheSurfaceLayer)
 {
+    struct Probe { scalar x, y; int group; };
+    const std::vector<Probe> probes
+    {
+        {3.5, 0.5, 0}, {0.5, 3.5, 0}, {0.25, 0.25, 0}, {6.6, -1.5, 0},
+        {2.5, -1.0, 1}, {-1.0, 2.0, 2}, {-1.4, 3.5, 2}
+    };
     for (const bool contact : {true, false})
     {
+        for (const Probe& probe : probes)
+        {
+            Scene scene;
+            scene.addTank(6, 5, 3, false);
+            const int first = static_cast<int>(scene.position.size());
+            scene.add(probe.x, probe.y, gsph::material, 0);
+            const auto [id, group] = found(*prepared(scene, contact));
+            EXPECT_EQ(id, probe.group ? first : -1) << "at (" << probe.x << " " << probe.y << "), contact " << contact;
+            EXPECT_EQ(group, probe.group) << "at (" << probe.x << " " << probe.y << "), contact " << contact;
+        }
         Scene scene;
         scene.addTank(6, 5, 3, false);
-        const size_t first = scene.position.size();
-        scene.add(3.5, 0.5, gsph::material, 0);     // on the floor
-        scene.add(0.5, 3.5, gsph::material, 0);     // against the left wall
-        scene.add(0.25, 0.25, gsph::material, 0);   // in the corner
-        scene.add(6.6, -1.5, gsph::material, 0);    // off the open end, below the floor's top
-        scene.add(2.5, -1.0, gsph::material, 0);    // in the floor
-        scene.add(-1.0, 2.0, gsph::material, 0);    // in the left wall
-        scene.add(-1.4, 3.5, gsph::material, 0);    // at a particle of the left wall's middle layer
-        const auto system = prepared(scene, contact);
-        const auto byId = marks(*system, scene.position.size());
-        const std::vector<int> expected{0, 0, 0, 0, 1, 2, 2};
-        for (size_t k = 0; k < expected.size()*across; ++k)
-        {
-            EXPECT_EQ(byId[first + k], expected[k/across]) << "material particle " << k << ", contact " << contact;
-        }
-        ASSERT_GE(system->throughWall(), 0);
-        EXPECT_EQ(static_cast<size_t>(system->particles().id[system->throughWall()]), first + 4*across)
-            << "the lowest identity marked";
+        const int first = static_cast<int>(scene.position.size());
+        for (const Probe& probe : probes) scene.add(probe.x, probe.y, gsph::material, 0);
+        EXPECT_EQ(found(*prepared(scene, contact)), std::make_pair(first + 4*across, 1)) << "the lowest identity";
     }
 }
 
@@ -213,7 +211,7 @@ TEST(WallLeakCheck, TwoLayersHaveNoInterior)
     scene.add(2.5, -1.0, gsph::material, 0);
     const auto system = prepared(scene, false);
     EXPECT_EQ(system->leakCheck().interiorCount(), 0);
-    EXPECT_EQ(system->throughWall(), -1);
+    EXPECT_EQ(found(*system).first, -1);
 }
 
 } // namespace wallLeakCheckTest
