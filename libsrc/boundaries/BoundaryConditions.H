@@ -49,10 +49,10 @@ public:
     //- True if some group is a coulomb wall.
     bool anyCoulombWall() const;
 
-private:
     //- True if group g is a fixed wall (listed as fixed, or not listed).
     bool isWall(int g) const;
 
+private:
     //- Set the domain box to the initial particles' box grown by half its size.
     void defaultDomain(const ParticleSet& initial);
 

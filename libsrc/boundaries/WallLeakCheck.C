@@ -1,5 +1,8 @@
 #include "boundaries/WallLeakCheck.H"
 
+#include "boundaries/BoundaryConditions.H"
+#include "core/FatalError.H"
+
 #include "neighbours/NeighbourList.H"
 #include "neighbours/NeighbourLoop.H"
 #include "neighbours/WallNeighbourList.H"
@@ -8,14 +11,29 @@
 #include "particles/ParticleType.H"
 
 #include <algorithm>
+#include <string>
 
 namespace gsph
 {
 
-void WallLeakCheck::classify(const ParticleSet& particles, const NeighbourList& list, scalar spacing)
+void WallLeakCheck::classify
+(
+    const ParticleSet& particles,
+    const NeighbourList& list,
+    const BoundaryConditions& boundaries,
+    scalar spacing
+)
 {
     const size_t nReal = particles.nReal();
     const int* type = particles.type.data();
+    const int* group = particles.group.data();
+    // Fixed walls are neighbours of each other; a moving group only of itself.
+    std::vector<char> fixed(particles.size());
+    for (size_t i = 0; i < particles.size(); ++i) fixed[i] = type[i] == boundary && boundaries.isWall(group[i]);
+    const auto sameWall = [&](size_t i, size_t j)
+    {
+        return type[j] == boundary && (group[i] == group[j] || (fixed[i] && fixed[j]));
+    };
     // The lattice shell of a wall particle: 3^dim - 1 partners from dx to
     // sqrt(dim) dx; none closer (a finer or irregular wall has no interior).
     int shell = 1;
@@ -30,7 +48,7 @@ void WallLeakCheck::classify(const ParticleSet& particles, const NeighbourList& 
         if (type[i] != boundary) continue;
         forEachPair(list, particles.position.data(), outer2, i, [&](int j, const Vector&, scalar r2)
         {
-            if (type[j] != boundary) return;
+            if (!sameWall(i, static_cast<size_t>(j))) return;
             const bool close = r2 < inner2;
             ++partners[i];
             tooClose[i] |= close;
@@ -43,7 +61,15 @@ void WallLeakCheck::classify(const ParticleSet& particles, const NeighbourList& 
     }
 
     long largestId = 0;
-    for (size_t i = 0; i < nReal; ++i) largestId = std::max(largestId, static_cast<long>(particles.id[i]));
+    for (size_t i = 0; i < nReal; ++i)
+    {
+        if (particles.id[i] < 0)
+        {
+            throw FatalError("particle " + std::to_string(i) + " has the negative identity "
+                + std::to_string(particles.id[i]) + " (field id of the start time)");
+        }
+        largestId = std::max(largestId, static_cast<long>(particles.id[i]));
+    }
     const Communicator& comm = Communicator::world();
     largestId = comm.max(largestId);
     std::vector<double> interior(static_cast<size_t>(largestId) + 1, 0.0);

@@ -5,7 +5,9 @@
 // of spacing dx is interior where a particle's every lattice neighbour (the
 // 3^dim - 1 within sqrt(dim) dx) is a wall particle too: the middle layers of
 // a wall of three or more, not its surface layers, edges or the outer corner
-// of two walls. Material at rest beside a wall keeps about a spacing from its
+// of two walls. Fixed walls count each other as neighbours; a moving group
+// (a gate) counts only its own particles, so a gate standing on the floor at
+// the start does not make the floor's surface particles beneath it interior. Material at rest beside a wall keeps about a spacing from its
 // surface layer, and so 1.5 dx or more from the layer behind it; a particle
 // that crosses the surface layer passes within dx/2 (2D) or dx/sqrt(2) (3D)
 // of an interior particle, inside the test radius of 0.75 dx, whatever its
@@ -25,6 +27,7 @@
 namespace gsph
 {
 
+class BoundaryConditions;
 class NeighbourList;
 class ParticleSet;
 class WallNeighbourList;
@@ -34,8 +37,15 @@ class WallLeakCheck
 {
 public:
     //- Find the interior wall particles from the Verlet lists (halo included) of
-    //- particles on a lattice of the given spacing; collective over the ranks.
-    void classify(const ParticleSet& particles, const NeighbourList& list, scalar spacing);
+    //- particles on a lattice of the given spacing, with the walls' motions from
+    //- boundaries; collective over the ranks.
+    void classify
+    (
+        const ParticleSet& particles,
+        const NeighbourList& list,
+        const BoundaryConditions& boundaries,
+        scalar spacing
+    );
 
     //- True once classify() has run.
     bool classified() const { return classified_; }
@@ -55,8 +65,9 @@ public:
         int group = 0;
     };
 
-    //- The material particle of lowest identity within radiusFraction spacings of
-    //- an interior wall particle (partners: each real wall particle's material partners).
+    //- The material particle of lowest identity on this rank within radiusFraction
+    //- spacings of an interior wall particle (partners: each real wall particle's
+    //- material partners).
     Through find(const ParticleSet& particles, const WallNeighbourList& partners, scalar spacing) const;
 
     //- Distance, in spacings, within which material at an interior wall particle has gone

@@ -13,6 +13,7 @@
 #include <unistd.h>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace gsph
@@ -97,8 +98,13 @@ void SolverRun::checkWalls()
     const SphSystem& system = *case_.system;
     const ParticleSet& p = system.particles();
     const WallLeakCheck::Through through = system.throughWall();
+    // The lowest identity over the ranks: the rank that holds it reports.
+    const double none = std::numeric_limits<double>::max();
+    const double mine = through.particle >= 0 ? p.id[through.particle] : none;
+    const Communicator& comm = Communicator::world();
+    const double lowest = comm.min(mine);
     std::string reason;
-    if (through.particle >= 0)
+    if (through.particle >= 0 && mine == lowest)
     {
         const size_t i = static_cast<size_t>(through.particle);
         std::ostringstream why;
@@ -113,7 +119,7 @@ void SolverRun::checkWalls()
             << "in constant/physicalProperties), or a step too large (lower maxCo).";
         reason = why.str();
     }
-    Communicator::world().throwIfAnyFailed(reason, "time " + timeName(t_, 10));
+    comm.throwIfAnyFailed(reason, "time " + timeName(t_, 10));
 }
 
 std::string SolverRun::write()

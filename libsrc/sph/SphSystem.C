@@ -98,7 +98,7 @@ void SphSystem::prepare(scalar t, bool forceRebuild)
 void SphSystem::rebuildNeighbours()
 {
     search_.rebuild(particles_, boundaries_.halo(), domain_.get());
-    if (!leakCheck_.classified()) leakCheck_.classify(particles_, search_.list(), h_/schemes_.hFactor);
+    if (!leakCheck_.classified()) leakCheck_.classify(particles_, search_.list(), boundaries_, h_/schemes_.hFactor);
     leakCheck_.index(particles_);
     if (needsWallPartners() || leakCheck_.interiorCount() > 0)
     {

@@ -107,11 +107,18 @@ struct Scene
     }
 };
 
-//- The scene as a system (no viscous term, the given contact), prepared and with its rates.
-std::unique_ptr<gsph::SphSystem> prepared(const Scene& scene, bool contact, const std::string& periodic = "")
+//- The scene as a system (no viscous term, the given contact; periodic directions
+//- and group entries of boundaryProperties), prepared and with its rates.
+std::unique_ptr<gsph::SphSystem> prepared
+(
+    const Scene& scene,
+    bool contact,
+    const std::string& periodic = "",
+    const std::string& groups = ""
+)
 {
     const std::string directions = periodic + acrossPeriodic;
-    const std::string boundaries = directions.empty() ? "" : "periodic {" + directions + " }";
+    const std::string boundaries = (directions.empty() ? "" : "periodic {" + directions + " }\n") + groups;
     gsph::SphSchemes schemes;
     schemes.viscous = gsph::SphSchemes::Viscous::none;
     schemes.wallContact = contact;
@@ -152,6 +159,24 @@ TEST(WallLeakCheck, InteriorIsTheMiddleLayerOfEachWall)
     const auto system = prepared(scene, true);
     EXPECT_EQ(system->leakCheck().interiorCount(), (5 + 5 + 10 - 2)*across);
     EXPECT_EQ(found(*system).first, -1);
+}
+
+// A gate (group 3, removed later, so moving) of three columns standing on the
+// floor of the same tank, on the floor's lattice: its own middle column less
+// its top and bottom rows (2) joins the tank's 18. The floor's surface
+// particle under the gate's middle column is not interior, nor is the
+// gate's bottom one: a moving group is a wall of its own.
+TEST(WallLeakCheck, GateOnTheFloorIsAWallOfItsOwn)
+{
+    Scene scene;
+    scene.addTank(6, 4, 3);
+    for (int a = 3; a < 6; ++a)
+    {
+        for (int b = 0; b < 4; ++b) scene.add(a + 0.5, b + 0.5, gsph::boundary, 3);
+    }
+    scene.add(1.5, 2.5, gsph::material, 0);
+    const auto system = prepared(scene, true, "", "boundaries { gate { group 3; motion removed; time 1; } }");
+    EXPECT_EQ(system->leakCheck().interiorCount(), (5 + 5 + 10 - 2 + 2)*across);
 }
 
 // A floor periodic along x: no ends, so the whole middle row is interior.
