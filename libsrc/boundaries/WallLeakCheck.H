@@ -7,18 +7,19 @@
 // a wall of three or more, not its surface layers, edges or the outer corner
 // of two walls. Fixed walls count each other as neighbours; a moving group
 // (a gate) counts only its own particles, so a gate standing on the floor at
-// the start does not make the floor's surface particles beneath it interior. Material at rest beside a wall keeps about a spacing from its
-// surface layer, and so 1.5 dx or more from the layer behind it; a particle
-// that crosses the surface layer passes within dx/2 (2D) or dx/sqrt(2) (3D)
-// of an interior particle, inside the test radius of 0.75 dx, whatever its
-// path, and so stays inside that radius over half a spacing of its path
-// or more: testing whenever the fastest material and wall particles may have
-// closed a quarter of a spacing catches it. Material that runs off the end
-// of an open wall never meets an interior particle. Found once, at the first neighbour rebuild, by the
-// particles' permanent identity, so it holds through reordering, migration
-// between ranks and the rigid motion of a gate. The test itself visits the
-// interior wall particles' material partners (WallNeighbourList), outside
-// the force pass.
+// the start does not make the floor's surface particles beneath it interior.
+// Material at rest beside a wall keeps about a spacing from its surface
+// layer, and so 1.5 dx or more from the layer behind it; a particle that
+// crosses the surface layer passes within dx/2 (2D) or dx/sqrt(2) (3D) of an
+// interior particle, inside the test radius of 0.75 dx, whatever its path,
+// and so stays inside that radius over half a spacing of its path or more:
+// testing whenever the fastest material and wall particles may have closed a
+// quarter of a spacing catches it. Material that runs off the end of an open
+// wall never meets an interior particle. Found once, at the first neighbour
+// rebuild, by the particles' permanent identity, so it holds through
+// reordering, migration between ranks and the rigid motion of a gate. The
+// test itself visits the interior wall particles' material partners
+// (WallNeighbourList), outside the force pass.
 
 #include "core/Dimension.H"
 
