@@ -86,6 +86,7 @@ void WallLeakCheck::classify
         interior_[k] = interior[k] > 0;
         count_ += interior_[k];
     }
+    spacing_ = spacing;
     classified_ = true;
 }
 
@@ -102,13 +103,12 @@ void WallLeakCheck::index(const ParticleSet& particles)
 WallLeakCheck::Through WallLeakCheck::find
 (
     const ParticleSet& particles,
-    const WallNeighbourList& partners,
-    scalar spacing
+    const WallNeighbourList& partners
 ) const
 {
     // Serial: a few partners of a tenth of the particles, cheaper than a parallel region.
     Through through;
-    const scalar radius2 = radiusFraction*radiusFraction*spacing*spacing;
+    const scalar radius2 = radiusFraction*radiusFraction*spacing_*spacing_;
     const int* id = particles.id.data();
     for (const int w : interiorIndex_)
     {

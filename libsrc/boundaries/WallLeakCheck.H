@@ -69,7 +69,10 @@ public:
     //- The material particle of lowest identity on this rank within radiusFraction
     //- spacings of an interior wall particle (partners: each real wall particle's
     //- material partners).
-    Through find(const ParticleSet& particles, const WallNeighbourList& partners, scalar spacing) const;
+    Through find(const ParticleSet& particles, const WallNeighbourList& partners) const;
+
+    //- The distance (m) material may close on a wall between two tests (checkDistanceFraction spacings).
+    scalar checkDistance() const { return checkDistanceFraction*spacing_; }
 
     //- Distance, in spacings, within which material at an interior wall particle has gone
     //- through the wall's surface (the walls' contact radius, ForcePass::wallContactFraction).
@@ -87,6 +90,8 @@ private:
     std::vector<int> interiorIndex_;
     //- Number of interior wall particles over all ranks.
     long count_ = 0;
+    //- The lattice spacing given to classify() (m).
+    scalar spacing_ = 0;
     //- True once classify() has run.
     bool classified_ = false;
 };

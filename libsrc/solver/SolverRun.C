@@ -351,9 +351,11 @@ int SolverRun::run()
             scalar& fastest = p.type[i] == material ? maxSpeed : maxWallSpeed;
             fastest = std::max(fastest, p.velocity[i].norm());
         }
-        maxSpeed = comm.max(maxSpeed);
+        std::vector<double> largest{maxSpeed, maxWallSpeed};
+        comm.max(largest);
+        maxSpeed = largest[0];
         // No material particle has moved further than this against a wall since the last test.
-        travelledSinceWallCheck_ += (maxSpeed + comm.max(maxWallSpeed))*deltaT_;
+        travelledSinceWallCheck_ += (largest[0] + largest[1])*deltaT_;
         const bool atRest = case_.rest.update(t_, maxSpeed);
         const bool stop = comm.any(StopSignal::requested());
         if (atRest) reason = "the material came to rest";
@@ -364,7 +366,7 @@ int SolverRun::run()
         // that time follow the uninterrupted run bit for bit.
         system.prepare(t_, writeNow);
         system.computeRates();
-        if (writeNow || travelledSinceWallCheck_ >= WallLeakCheck::checkDistanceFraction*system.h()/system.schemes().hFactor)
+        if (writeNow || travelledSinceWallCheck_ >= system.leakCheck().checkDistance())
         {
             checkWalls();
         }

@@ -146,7 +146,7 @@ void SphSystem::computeRates()
 
 WallLeakCheck::Through SphSystem::throughWall() const
 {
-    return leakCheck_.find(particles_, walls_.partners(), h_/schemes_.hFactor);
+    return leakCheck_.find(particles_, walls_.partners());
 }
 
 TimeStepLimits SphSystem::limits() const
