@@ -6,6 +6,8 @@
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace gsph
@@ -17,12 +19,72 @@ Outlets::Outlets(const Dictionary& dict)
     {
         const Dictionary& box = dict.subDict(name);
         box.checkKeys({"min", "max"});
-        Box b{box.get<Vector>("min"), box.get<Vector>("max")};
+        Box b{box.get<Vector>("min"), box.get<Vector>("max"), name, dict.where(name)};
         if (!(b.max.array() > b.min.array()).all())
         {
             throw FatalError("outlet '" + name + "': max must exceed min in every direction", box.where("max"));
         }
         boxes_.push_back(b);
+    }
+}
+
+scalar Outlets::Box::distance(const Vector& x) const
+{
+    return (min - x).cwiseMax(x - max).cwiseMax(Vector::Zero()).norm();
+}
+
+void Outlets::checkClearOf(const ParticleSet& particles, scalar reach) const
+{
+    // Per box: the wall particles within reach, the material inside, the
+    // nearest wall (negated, so that one max reduction serves all three).
+    std::vector<double> found(3*boxes_.size(), 0.0);
+    for (size_t b = 0; b < boxes_.size(); ++b)
+    {
+        found[3*b + 2] = -std::numeric_limits<double>::max();
+        for (size_t i = 0; i < particles.nReal(); ++i)
+        {
+            const scalar d = boxes_[b].distance(particles.position[i]);
+            if (particles.type[i] == material)
+            {
+                if (d == 0) found[3*b + 1] += 1;
+            }
+            else if (d < reach)
+            {
+                found[3*b] += 1;
+                found[3*b + 2] = std::max(found[3*b + 2], -d);
+            }
+        }
+    }
+    const Communicator& comm = Communicator::world();
+    std::vector<double> counts;
+    std::vector<double> nearest;
+    for (size_t k = 0; k < found.size(); ++k) (k % 3 == 2 ? nearest : counts).push_back(found[k]);
+    comm.sum(counts);
+    for (double& d : nearest) d = comm.max(d);
+    for (size_t b = 0; b < boxes_.size(); ++b)
+    {
+        const Box& box = boxes_[b];
+        if (counts[2*b] > 0)
+        {
+            throw FatalError
+            (
+                "outlet '" + box.name + "' lies within the kernel's reach (" + std::to_string(reach) + ") of "
+              + std::to_string(static_cast<long>(counts[2*b])) + " wall particles (the nearest "
+              + std::to_string(-nearest[b]) + " away): it would remove material still in the flow along"
+                " them; place it at least the kernel's reach away from every wall",
+                box.where
+            );
+        }
+        if (counts[2*b + 1] > 0)
+        {
+            throw FatalError
+            (
+                "outlet '" + box.name + "' holds " + std::to_string(static_cast<long>(counts[2*b + 1]))
+              + " material particles at the start: an outlet takes the material that leaves the flow,"
+                " and must lie outside it",
+                box.where
+            );
+        }
     }
 }
 

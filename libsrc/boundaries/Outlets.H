@@ -3,7 +3,9 @@
 // as grains falling out of a silo's orifice into a bin. A material particle
 // inside one is removed at the next rebuild of the neighbour lists (written
 // times force one, so no written state holds such a particle), and the mass
-// and number removed are kept, over every rank, in the run's state.
+// and number removed are kept, over every rank, in the run's state. A box
+// must lie beyond the kernel's reach of every wall and hold no material when
+// a run starts, so that what it removes has left the flow.
 
 #include "core/Dimension.H"
 
@@ -34,6 +36,10 @@ public:
     //- The number of outlet boxes.
     size_t boxCount() const { return boxes_.size(); }
 
+    //- Refuse a box within reach (the kernel's support) of a wall particle or
+    //- with material inside it, naming its entry (collective over the ranks).
+    void checkClearOf(const ParticleSet& particles, scalar reach) const;
+
     //- Remove the real material particles inside an outlet box (collective
     //- over the ranks); true if any rank removed one.
     bool drain(ParticleSet& particles);
@@ -58,6 +64,13 @@ private:
         Vector min;
         //- Upper corner.
         Vector max;
+        //- Its name.
+        std::string name;
+        //- Where its entry is, for errors.
+        std::string where;
+
+        //- Distance from a point to the box (0 inside or on a face).
+        scalar distance(const Vector& x) const;
     };
 
     //- The boxes.

@@ -252,6 +252,7 @@ SphCase SphCase::readAt
     }
     c.integrator->restore(c.start.state, historyFound);
     if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
+    c.system->boundaries().outlets().checkClearOf(c.system->particles(), c.system->kernelRadius());
     c.system->boundaries().outlets().restore(c.start.state);
     return c;
 }

@@ -107,6 +107,9 @@ public:
     //- Smoothing length.
     scalar h() const { return h_; }
 
+    //- The kernel's support radius.
+    scalar kernelRadius() const { return kernel_->support()*h_; }
+
     //- The equation of state.
     const TaitEquationOfState& eos() const { return eos_; }
 

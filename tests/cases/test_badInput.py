@@ -408,6 +408,13 @@ def defects():
     add(Defect("boundaryProperties: outlets without a box", S,
                lambda c: append(c, BOUND, "\noutlets\n{\n}\n"),
                BOUND, "outlets", ["no outlet box"]))
+    # The floor's lowest wall particles are at y = -0.010 m, the kernel's reach 0.0104 m.
+    add(Defect("boundaryProperties: an outlet within the kernel's reach of the floor", S,
+               lambda c: append(c, BOUND, "\noutlets\n{\n    bin { min (0.1 -1); max (0.3 -0.015); }\n}\n") + 2,
+               BOUND, "bin", ["outlet 'bin'", "kernel's reach"]))
+    add(Defect("boundaryProperties: an outlet over the material", S,
+               lambda c: append(c, BOUND, "\noutlets\n{\n    bin { min (0.02 0.05); max (0.03 0.1); }\n}\n") + 2,
+               BOUND, "bin", ["outlet 'bin'", "material particles at the start"]))
     add(Defect("particleGenDict: an opening that cuts no wall", G,
                lambda c: append(c, GEN, "\nopenings\n{\n    hole\n    {\n        min (0.1 0.05);\n"
                                         "        max (0.12 0.06);\n    }\n}\n") + 4,

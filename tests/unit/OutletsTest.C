@@ -1,6 +1,7 @@
 // The outlets (Outlets): the material particles inside a box are removed and
 // their mass and number kept, wall particles in it and material outside it
-// stay, and what has left survives a restart through the run's state.
+// stay, what has left survives a restart through the run's state, and a box
+// within the kernel's reach of a wall or over material at the start is refused.
 
 #include "boundaries/Outlets.H"
 #include "core/FatalError.H"
@@ -47,6 +48,31 @@ std::string boxes(bool two)
     std::string text = "bin { min (-1" + near + " -1); max (1" + far + " -0.04); }";
     if (two) text += " side { min (0.5" + near + " -1); max (1" + far + " 1); }";
     return text;
+}
+
+//- A particle set of one particle of the given type at x.
+ParticleSet single(const Vector& x, int type)
+{
+    ParticleSet p;
+    p.resize(1);
+    p.position[0] = x;
+    p.type[0] = type;
+    p.mass[0] = 1;
+    return p;
+}
+
+//- The error checkClearOf gives (empty: none).
+std::string clearance(const gsph::Outlets& out, const ParticleSet& p, double reach)
+{
+    try
+    {
+        out.checkClearOf(p, reach);
+    }
+    catch (const gsph::FatalError& e)
+    {
+        return e.what();
+    }
+    return "";
 }
 
 } // namespace
@@ -110,6 +136,33 @@ TEST(Outlets, ABoxWithMaxBelowMinIsAnError)
         EXPECT_NE(std::string(e.what()).find("outlet 'bin'"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("boundaryProperties"), std::string::npos) << e.what();
     }
+}
+
+TEST(Outlets, ABoxWithinTheKernelsReachOfAWallIsRefused)
+{
+    const gsph::Outlets out = outlets(boxes(false));
+    // A wall particle 0.01 below the floor, 0.03 above the bin's top.
+    const ParticleSet wall = single(at(0, -0.01), gsph::boundary);
+    EXPECT_EQ(clearance(out, wall, 0.029), "");
+    const std::string error = clearance(out, wall, 0.031);
+    EXPECT_NE(error.find("outlet 'bin'"), std::string::npos) << error;
+    EXPECT_NE(error.find("kernel's reach"), std::string::npos) << error;
+    EXPECT_NE(error.find("1 wall particles"), std::string::npos) << error;
+    EXPECT_NE(error.find("boundaryProperties"), std::string::npos) << error;
+    // Beside the box, diagonally: the distance is to its corner.
+    const ParticleSet corner = single(at(1.03, -0.08), gsph::boundary);
+    EXPECT_EQ(clearance(out, corner, 0.029), "");
+    EXPECT_NE(clearance(out, corner, 0.031), "");
+}
+
+TEST(Outlets, ABoxOverMaterialAtTheStartIsRefused)
+{
+    const gsph::Outlets out = outlets(boxes(false));
+    // Material above the box, however near, is the flow it will take.
+    EXPECT_EQ(clearance(out, single(at(0, -0.039), gsph::material), 1.0), "");
+    const std::string error = clearance(out, single(at(0, -0.041), gsph::material), 0.001);
+    EXPECT_NE(error.find("outlet 'bin'"), std::string::npos) << error;
+    EXPECT_NE(error.find("1 material particles"), std::string::npos) << error;
 }
 
 } // namespace outletsTest
