@@ -336,7 +336,7 @@ def defects():
                lambda c: replace_line(c, GEN, "max     (0.053 0.1696)", "        max     (0.053 0.3);"),
                GEN, "max", ["column"]))
     add(Defect("particleGenDict: fitBoxes not a switch", G,
-               lambda c: append(c, GEN, "fitBoxes maybe;\n"),
+               lambda c: set_value(c, GEN, "fitBoxes", "maybe"),
                GEN, "fitBoxes", ["maybe", "switch"]))
     add(Defect("particleGenDict: unknown wall", G,
                lambda c: set_value(c, GEN, "walls", "(left middle bottom)"),

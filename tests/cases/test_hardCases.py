@@ -23,7 +23,7 @@ step acoustic: no viscous limit binds).
      (about 23 deg here against 20.9), but their friction 2 mu_w p/(rho W)
      vanishes with the pressure at the surface, so the rows above the depth
      W (tan(slope) - mu_s)/mu_w (about 5 mm, 1.2 spacings) flow down it,
-     slowly (5e-3 sqrt(g h0) here), as in the width-averaged model of Jop,
+     slowly (up to 5e-3 sqrt(g h0) in our runs), as in the width-averaged model of Jop,
      Forterre and Pouliquen (2005), and drag the particles their kernels
      reach; their speed is printed.
 Zero and negative pressures at the free surface occur in all three (the
@@ -67,7 +67,7 @@ set_entry(case, "system/controlDict", "writeInterval", "0.002")
 set_entry(case, "system/controlDict", "writeVtk", "no")
 run("particleGen", case)
 last = common_checks("1 mm", case, run("granularSPHFoam", case, threads=2))
-check(len(last["mass"]) > 10000, "1 mm: %d particles (a 53 x 169 material lattice)" % len(last["mass"]))
+check(len(last["mass"]) > 10000, "1 mm: %d particles" % len(last["mass"]))
 
 # 3. a deposit left at rest for 10 tau_c
 h0 = 0.1696

@@ -8,7 +8,6 @@ their volumes m/rho add up to l0 h0 to round-off, and each carries the
 hydrostatic density of its depth. particleGen's summary says how much of
 the box the particles fill (97.2 % and 100 %)."""
 
-import os
 import re
 
 from gsphcase import check, material, read_time, run, set_entry, temporary_case
@@ -20,8 +19,7 @@ def column(fit):
     """The tutorial's 4 mm column, its lattice fitted to the box or not."""
     case = temporary_case("granularDamBreak/a3.2", "fit_" + fit)
     set_entry(case, "system/particleGenDict", "spacing", "%g" % DX)
-    with open(os.path.join(case, "system", "particleGenDict"), "a") as f:
-        f.write("fitBoxes %s;\n" % fit)
+    set_entry(case, "system/particleGenDict", "fitBoxes", fit)
     log = run("particleGen", case)
     fields = read_time(case, "0")
     return log, material(fields, "position"), material(fields, "mass"), material(fields, "density")
