@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace gsph
@@ -35,32 +37,39 @@ scalar Outlets::Box::distance(const Vector& x) const
 
 void Outlets::checkClearOf(const ParticleSet& particles, scalar reach) const
 {
-    // Per box: the wall particles within reach, the material inside, the
-    // nearest wall (negated, so that one max reduction serves all three).
-    std::vector<double> found(3*boxes_.size(), 0.0);
+    // Per box: the wall particles within reach and the material inside
+    // (summed over the ranks), and the nearest wall (the least over them).
+    std::vector<double> counts(2*boxes_.size(), 0.0);
+    std::vector<double> nearest(boxes_.size(), std::numeric_limits<double>::max());
     for (size_t b = 0; b < boxes_.size(); ++b)
     {
-        found[3*b + 2] = -std::numeric_limits<double>::max();
         for (size_t i = 0; i < particles.nReal(); ++i)
         {
             const scalar d = boxes_[b].distance(particles.position[i]);
             if (particles.type[i] == material)
             {
-                if (d == 0) found[3*b + 1] += 1;
+                if (d == 0) counts[2*b + 1] += 1;
             }
             else if (d < reach)
             {
-                found[3*b] += 1;
-                found[3*b + 2] = std::max(found[3*b + 2], -d);
+                counts[2*b] += 1;
+                nearest[b] = std::min(nearest[b], d);
             }
         }
     }
     const Communicator& comm = Communicator::world();
-    std::vector<double> counts;
-    std::vector<double> nearest;
-    for (size_t k = 0; k < found.size(); ++k) (k % 3 == 2 ? nearest : counts).push_back(found[k]);
     comm.sum(counts);
-    for (double& d : nearest) d = comm.max(d);
+    comm.min(nearest);
+    const auto metres = [](double x)
+    {
+        std::ostringstream text;
+        text << x << " m";
+        return text.str();
+    };
+    const auto particlesText = [](double n)
+    {
+        return std::to_string(static_cast<long>(n)) + (n == 1 ? " particle" : " particles");
+    };
     for (size_t b = 0; b < boxes_.size(); ++b)
     {
         const Box& box = boxes_[b];
@@ -68,9 +77,9 @@ void Outlets::checkClearOf(const ParticleSet& particles, scalar reach) const
         {
             throw FatalError
             (
-                "outlet '" + box.name + "' lies within the kernel's reach (" + std::to_string(reach) + ") of "
-              + std::to_string(static_cast<long>(counts[2*b])) + " wall particles (the nearest "
-              + std::to_string(-nearest[b]) + " away): it would remove material still in the flow along"
+                "outlet '" + box.name + "' lies within the kernel's reach (" + metres(reach) + ") of "
+              + particlesText(counts[2*b]) + " of a wall, gate or plug (the nearest "
+              + metres(nearest[b]) + " away): it would remove material still in the flow along"
                 " them; place it at least the kernel's reach away from every wall",
                 box.where
             );
@@ -79,8 +88,8 @@ void Outlets::checkClearOf(const ParticleSet& particles, scalar reach) const
         {
             throw FatalError
             (
-                "outlet '" + box.name + "' holds " + std::to_string(static_cast<long>(counts[2*b + 1]))
-              + " material particles at the start: an outlet takes the material that leaves the flow,"
+                "outlet '" + box.name + "' holds " + particlesText(counts[2*b + 1])
+              + " of material at the start: an outlet takes the material that leaves the flow,"
                 " and must lie outside it",
                 box.where
             );

@@ -225,6 +225,8 @@ SphCase SphCase::readAt
         std::move(particles), schemes, spacing, eos, g, std::move(rheology),
         std::move(treatment), std::move(boundaries), std::move(sidewalls)
     );
+    // Collective: before any check that one rank alone can fail.
+    c.system->boundaries().outlets().checkClearOf(c.system->particles(), c.system->kernelRadius());
 
     // Carried model state (e.g. the stress of stressRelaxation, the time
     // scheme's history) from the start time.
@@ -252,7 +254,6 @@ SphCase SphCase::readAt
     }
     c.integrator->restore(c.start.state, historyFound);
     if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
-    c.system->boundaries().outlets().checkClearOf(c.system->particles(), c.system->kernelRadius());
     c.system->boundaries().outlets().restore(c.start.state);
     return c;
 }

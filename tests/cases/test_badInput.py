@@ -414,7 +414,7 @@ def defects():
                BOUND, "bin", ["outlet 'bin'", "kernel's reach"]))
     add(Defect("boundaryProperties: an outlet over the material", S,
                lambda c: append(c, BOUND, "\noutlets\n{\n    bin { min (0.02 0.05); max (0.03 0.1); }\n}\n") + 2,
-               BOUND, "bin", ["outlet 'bin'", "material particles at the start"]))
+               BOUND, "bin", ["outlet 'bin'", "of material at the start"]))
     add(Defect("particleGenDict: an opening that cuts no wall", G,
                lambda c: append(c, GEN, "\nopenings\n{\n    hole\n    {\n        min (0.1 0.05);\n"
                                         "        max (0.12 0.06);\n    }\n}\n") + 4,

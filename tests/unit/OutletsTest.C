@@ -147,10 +147,10 @@ TEST(Outlets, ABoxWithinTheKernelsReachOfAWallIsRefused)
     const std::string error = clearance(out, wall, 0.031);
     EXPECT_NE(error.find("outlet 'bin'"), std::string::npos) << error;
     EXPECT_NE(error.find("kernel's reach"), std::string::npos) << error;
-    EXPECT_NE(error.find("1 wall particles"), std::string::npos) << error;
+    EXPECT_NE(error.find("1 particle of a wall"), std::string::npos) << error;
     EXPECT_NE(error.find("boundaryProperties"), std::string::npos) << error;
-    // Beside the box, diagonally: the distance is to its corner.
-    const ParticleSet corner = single(at(1.03, -0.08), gsph::boundary);
+    // Beyond the box's corner (0.018 across, 0.024 up): the distance is to the corner, 0.03.
+    const ParticleSet corner = single(at(1.018, -0.016), gsph::boundary);
     EXPECT_EQ(clearance(out, corner, 0.029), "");
     EXPECT_NE(clearance(out, corner, 0.031), "");
 }
@@ -162,7 +162,7 @@ TEST(Outlets, ABoxOverMaterialAtTheStartIsRefused)
     EXPECT_EQ(clearance(out, single(at(0, -0.039), gsph::material), 1.0), "");
     const std::string error = clearance(out, single(at(0, -0.041), gsph::material), 0.001);
     EXPECT_NE(error.find("outlet 'bin'"), std::string::npos) << error;
-    EXPECT_NE(error.find("1 material particles"), std::string::npos) << error;
+    EXPECT_NE(error.find("1 particle of material"), std::string::npos) << error;
 }
 
 } // namespace outletsTest
