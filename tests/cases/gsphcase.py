@@ -131,6 +131,14 @@ def run_parallel(ranks, app, case, *args, threads=1, expect=0, timeout=900):
     return out
 
 
+def script(path, *args):
+    """Run a python script (a tutorial's setup or analysis script) with args and GSPH_PROJECT_DIR
+    set to this project; return (exit code, output)."""
+    proc = subprocess.run([sys.executable, path] + [str(a) for a in args], stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, env=dict(os.environ, GSPH_PROJECT_DIR=ROOT))
+    return proc.returncode, proc.stdout.decode(errors="replace")
+
+
 def reached_end(out):
     """True if an mpirun log holds the run's End line. Not necessarily its last line:
     Open MPI's event library may print a warning of its own as it tears down after the

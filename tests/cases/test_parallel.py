@@ -43,7 +43,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import (BIN, case_folder, check, copy_case, files_of, gsphDictionary, reached_end, read_time,  # noqa: E402
-                      run, run_parallel, same_time_directory, set_entry, times)
+                      run, run_parallel, same_time_directory, script, set_entry, times)
 
 TUTORIAL = "granularDamBreak/a3.2"
 CONTROL = "system/controlDict"
@@ -218,7 +218,8 @@ def main():
         # serial state at 0.15 s, grains already leaving, for 0.015 s (about 290 steps) more.
         with case_folder("verification/siloDischarge", "silo") as tutorial:
             silo = os.path.join(os.path.dirname(tutorial), "serial")
-            subprocess.run([sys.executable, os.path.join(tutorial, "siloRun"), silo, "0.04", "0.004"], check=True)
+            code, out = script(os.path.join(tutorial, "siloRun"), silo, "0.04", "0.004")
+            check(code == 0, "siloRun sets up the silo (%s)" % out.strip())
             set_entry(silo, CONTROL, "endTime", "0.15")
             set_entry(silo, CONTROL, "writeInterval", "0.015")
             run("particleGen", silo)

@@ -21,13 +21,12 @@
 
 import math
 import os
-import subprocess
 import sys
 import tempfile
 import shutil
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import ROOT, TUTORIALS, check  # noqa: E402
+from gsphcase import ROOT, TUTORIALS, check, script  # noqa: E402
 
 sys.path.insert(0, os.path.join(ROOT, "bin"))
 import gsphDictionary  # noqa: E402
@@ -51,13 +50,6 @@ blocks
 }
 boundaries { floor { group 1; motion fixed; wall coulomb; muW 0.3; } }
 """
-
-
-def script(*args):
-    """Run a python script with args; return (exit code, output)."""
-    proc = subprocess.run([sys.executable] + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                          env=dict(os.environ, GSPH_PROJECT_DIR=ROOT))
-    return proc.returncode, proc.stdout.decode(errors="replace")
 
 
 def dictionary_module(top):

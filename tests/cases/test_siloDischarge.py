@@ -38,22 +38,19 @@ measurement tells a head-driven flow from the silo's."""
 
 import math
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import (case_folder, check, copy_case, fail, fitted_slope, gsphDictionary, material,  # noqa: E402
-                      read_time, run, same_time_directory, set_entry, times)
+                      read_time, run, same_time_directory, script, set_entry, times)
 
 SPACING = 0.004
 
 
-def script(tutorial, name, *args):
-    """Run one of the (copied) tutorial's scripts; return its output."""
-    proc = subprocess.run([sys.executable, os.path.join(tutorial, name)] + [str(a) for a in args],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    out = proc.stdout.decode(errors="replace")
-    if proc.returncode != 0:
+def tutorial_script(tutorial, name, *args):
+    """Run one of the (copied) tutorial's scripts; return its output (a failure fails the test)."""
+    code, out = script(os.path.join(tutorial, name), *args)
+    if code != 0:
         fail("%s %s: %s" % (name, " ".join(str(a) for a in args), out))
     return out
 
@@ -61,7 +58,7 @@ def script(tutorial, name, *args):
 def silo(tutorial, top, orifice, end=None):
     """A silo run at 4 mm with the given orifice set up by siloRun (its end time, or end)."""
     case = os.path.join(top, "D%g" % orifice)
-    script(tutorial, "siloRun", case, orifice, SPACING)
+    tutorial_script(tutorial, "siloRun", case, orifice, SPACING)
     # Every written time kept, for the conservation check.
     set_entry(case, "system/controlDict", "purgeWrite", "0")
     if end is not None:
@@ -123,8 +120,8 @@ def main():
                             "the silo resumed at 0.3 s against the run in one go")
         check(os.path.isfile(os.path.join(resumed, "postProcessing", "outlets", "0.3", "outlets.dat")),
               "the resumed run wrote its own outlets' history (postProcessing/outlets/0.3)")
-        check(script(tutorial, "dischargeRate.py", "history", whole)
-              == script(tutorial, "dischargeRate.py", "history", resumed),
+        check(tutorial_script(tutorial, "dischargeRate.py", "history", whole)
+              == tutorial_script(tutorial, "dischargeRate.py", "history", resumed),
               "the resumed run's merged outlets' history is the one-go run's")
 
         # Beverloo's law over three orifices.
@@ -133,7 +130,7 @@ def main():
             case = silo(tutorial, top, orifice)
             run("granularSPHFoam", case)
             check_conservation(case)
-            row = script(tutorial, "dischargeRate.py", "rate", case, orifice).split()
+            row = tutorial_script(tutorial, "dischargeRate.py", "rate", case, orifice).split()
             first, second, q, c = (float(row[k]) for k in (1, 2, 4, 5))
             print("D = %g m: Q = %.4g kg/m/s (10-30 %%: %.4g, 30-50 %%: %.4g), C = %.4f"
                   % (orifice, q, first, second, c))
@@ -146,11 +143,11 @@ def main():
 
         # The clepsydra: the same silo of water loses its rate as Torricelli says.
         water = os.path.join(top, "water")
-        script(tutorial, "siloRun", water, 0.04, SPACING, "water")
+        tutorial_script(tutorial, "siloRun", water, 0.04, SPACING, "water")
         run("particleGen", water)
         run("granularSPHFoam", water)
         check_conservation(water)
-        row = script(tutorial, "dischargeRate.py", "rate", water, 0.04).split()
+        row = tutorial_script(tutorial, "dischargeRate.py", "rate", water, 0.04).split()
         ratio, torricelli = float(row[3]), float(row[6])
         print("water: the second half's rate %.4f of the first's (Torricelli %.4f)" % (ratio, torricelli))
         check(abs(ratio / torricelli - 1) < 0.05,
