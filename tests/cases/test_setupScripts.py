@@ -17,7 +17,12 @@
    a R0 and 12 tau_c;
 4. the chute's chuteRun sets gravity in the frame of the slope, the spacing
    depth/across and the end time, and refuses an unknown setting before it
-   makes the folder."""
+   makes the folder;
+5. the 3D channel's wallFrictionRun gives the 3D walls of particles the
+   angle asked and 5 tau_c of end time, and the 2D width-averaged walls the
+   angle and the spacing (plane strain at 0), and refuses an unknown model
+   or an angle outside [0, 90) naming what it takes, before it makes the
+   folder."""
 
 import math
 import os
@@ -159,12 +164,49 @@ def chute_run(top):
           "chuteRun: an unknown setting is refused naming the valid ones, no folder made (%s)" % out.strip())
 
 
+def wall_friction_run(top):
+    run = os.path.join(TUTORIALS, "granularDamBreak", "channel3D", "wallFrictionRun")
+    solid = os.path.join(top, "wall3D")
+    code, out = script(run, solid, "3D", "12")
+    check(code == 0, "wallFrictionRun sets up 3D at 12 deg (%s)" % out.strip())
+    walls = os.path.join(solid, "constant", "boundaryProperties")
+    check(gsphDictionary.number(walls, "thetaW", within="sideWalls") == 12, "wallFrictionRun: the 3D side walls at 12 deg")
+    control = os.path.join(solid, "system", "controlDict")
+    h0 = gsphDictionary.number(control, "referenceLength")
+    end = gsphDictionary.number(control, "endTime")
+    check(abs(end - 5 * math.sqrt(h0 / 9.81)) < 1e-5, "wallFrictionRun: 3D endTime 5 tau_c (%g s)" % end)
+    check(gsphDictionary.entry(control, "writeVtk") == "no"
+          and not os.path.exists(os.path.join(solid, "system", "rsmCompareDict")),
+          "wallFrictionRun: no VTK and no reference surfaces")
+    planar = os.path.join(top, "wall2D")
+    code, out = script(run, planar, "2D0.002", "20.9")
+    check(code == 0, "wallFrictionRun sets up 2D at 2 mm, 20.9 deg (%s)" % out.strip())
+    sides = os.path.join(planar, "constant", "sidewallProperties")
+    check(gsphDictionary.entry(sides, "sidewallFriction") == "coulomb"
+          and gsphDictionary.number(sides, "thetaW") == 20.9 and gsphDictionary.number(sides, "width") == 0.045,
+          "wallFrictionRun: the 2D side walls at 20.9 deg, 45 mm apart")
+    check(gsphDictionary.number(os.path.join(planar, "system", "particleGenDict"), "spacing") == 0.002,
+          "wallFrictionRun: the 2D spacing")
+    plane = os.path.join(top, "wallNone")
+    code, out = script(run, plane, "2D0.004", "0")
+    check(code == 0 and gsphDictionary.entry(os.path.join(plane, "constant", "sidewallProperties"),
+                                             "sidewallFriction") == "none",
+          "wallFrictionRun: 2D at 0 deg is plane strain (%s)" % out.strip())
+    for args, named in ((("2E", "12"), "2D<spacing"), (("3D", "95"), "0 <= THETA < 90")):
+        refused = os.path.join(top, "wallRefused")
+        code, out = script(run, refused, *args)
+        check(code != 0 and named in out and not os.path.exists(refused),
+              "wallFrictionRun: %s %s is refused naming what it takes, no folder made (%s)"
+              % (args[0], args[1], out.strip()))
+
+
 def main():
     top = tempfile.mkdtemp(prefix="gsph_setup_")
     dictionary_module(top)
     sweep_run(top)
     column_run(top)
     chute_run(top)
+    wall_friction_run(top)
     shutil.rmtree(top, ignore_errors=True)
 
 
