@@ -29,6 +29,7 @@ public:
     //- The selection table, built from the model's coefficient block.
     using Selector = RunTimeSelectionTable<SidewallFriction, const Dictionary&>;
 
+    //- Destroyed through a pointer to the base.
     virtual ~SidewallFriction() = default;
 
     //- The model named by 'sidewallFriction' in dict (null for none).

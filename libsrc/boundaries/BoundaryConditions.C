@@ -19,7 +19,7 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
         for (const auto& name : groups.keys())
         {
             const Dictionary& group = groups.subDict(name);
-            motions_.emplace_back(name, group);
+            motions_.emplace_back(group);
             frictions_.emplace_back(group);
             if (frictions_.back().kind() == WallFriction::Kind::coulomb
              && motions_.back().kind() == BoundaryMotion::Kind::translating)

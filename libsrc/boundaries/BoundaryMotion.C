@@ -6,9 +6,8 @@
 namespace gsph
 {
 
-BoundaryMotion::BoundaryMotion(const std::string& name, const Dictionary& dict)
+BoundaryMotion::BoundaryMotion(const Dictionary& dict)
 :
-    name_(name),
     group_(dict.getBounded<int>("group", 1, 1000000)),
     kind_(Kind::fixed)
 {

@@ -7,7 +7,6 @@
 #include "core/Dimension.H"
 
 #include <limits>
-#include <string>
 
 namespace gsph
 {
@@ -22,10 +21,7 @@ public:
     enum class Kind { fixed, translating, removed };
 
     //- Read one group's entry: group, motion and its parameters.
-    BoundaryMotion(const std::string& name, const Dictionary& dict);
-
-    //- Name of the group's entry.
-    const std::string& name() const { return name_; }
+    explicit BoundaryMotion(const Dictionary& dict);
 
     //- Group number carried by the particles.
     int group() const { return group_; }
@@ -40,8 +36,6 @@ public:
     bool removedAt(scalar t) const { return kind_ == Kind::removed && t >= time_; }
 
 private:
-    //- Entry name.
-    std::string name_;
     //- Group number.
     int group_;
     //- Kind of motion.

@@ -26,9 +26,6 @@ public:
     //- Collect each wall particle's material partners from the Verlet lists.
     void build(const NeighbourList& list, const int* type, size_t nReal);
 
-    //- Number of wall-material pairs listed.
-    size_t pairs() const { return partners_.size(); }
-
     //- Each real wall particle's material partners (halo copies included).
     const WallNeighbourList& partners() const { return partners_; }
 

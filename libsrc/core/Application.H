@@ -47,9 +47,6 @@ public:
     //- The parsed options.
     const boost::program_options::variables_map& options() const { return options_; }
 
-    //- Application name.
-    const std::string& name() const { return name_; }
-
     //- True for a -parallel run (an application that offers the option).
     bool parallel() const { return options_.count("parallel") > 0; }
 

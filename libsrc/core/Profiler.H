@@ -1,8 +1,9 @@
 #pragma once
 // Wall time spent in each part of a run, for the solver log's summary.
 
+#include "core/ScopeTimer.H"
+
 #include <array>
-#include <chrono>
 #include <string>
 
 namespace gsph
@@ -20,19 +21,11 @@ public:
     {
     public:
         //- Start timing part of profiler.
-        Scope(Profiler& profiler, Part part);
-        //- Stop timing and accumulate.
-        ~Scope();
-        Scope(const Scope&) = delete;
-        Scope& operator=(const Scope&) = delete;
+        Scope(Profiler& profiler, Part part) : timer_(profiler.seconds_[part]) {}
 
     private:
-        //- The profiler to add to.
-        Profiler& profiler_;
-        //- The part being timed.
-        Part part_;
-        //- When the scope started.
-        std::chrono::steady_clock::time_point start_;
+        //- Adds the scope's time to the part's total when it ends.
+        ScopeTimer timer_;
     };
 
     //- Seconds spent in part.

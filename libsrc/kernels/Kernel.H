@@ -17,6 +17,7 @@ public:
     //- The selection table of kernels (built without arguments).
     using Selector = RunTimeSelectionTable<Kernel>;
 
+    //- Destroyed through a pointer to the base.
     virtual ~Kernel() = default;
 
     //- Build the kernel called name; where locates the choice for errors.

@@ -16,9 +16,6 @@ public:
     //- Tabulate kernel with smoothing length h on the given number of intervals.
     KernelTable(const Kernel& kernel, scalar h, int intervals = 4096);
 
-    //- Smoothing length.
-    scalar h() const { return h_; }
-
     //- Support radius (kernel support times h).
     scalar radius() const { return radius_; }
 
@@ -44,9 +41,6 @@ public:
         const scalar* e = &values_[2*k];
         return e[0] + (x - k)*e[1];
     }
-
-    //- The kernel this table samples.
-    const Kernel& kernel() const { return kernel_; }
 
 private:
     //- Intervals next to r = 0 evaluated exactly.

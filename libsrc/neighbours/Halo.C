@@ -104,7 +104,9 @@ void Halo::build(ParticleSet& particles, scalar width, const Decomposition* deco
     // directions in which the particle is near a side: faces, edges, corners.
     struct Map
     {
+        //- The diagonal of the reflection S (+1 or -1 per direction).
         Vector signs;
+        //- The shift b.
         Vector offset;
     };
     std::vector<Map> maps;

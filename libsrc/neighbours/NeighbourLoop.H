@@ -7,7 +7,7 @@
 // runs it over the threads without two threads adding to one particle. The
 // same loop walks a wall particle's material partners (WallNeighbourList).
 
-#include "neighbours/NeighbourList.H"
+#include "core/Dimension.H"
 
 #include <vector>
 

@@ -1,5 +1,6 @@
 #include "parallel/Communicator.H"
 
+#include "core/ScopeTimer.H"
 #include "parallel/CollectiveError.H"
 
 #include <boost/mpi/collectives.hpp>
@@ -7,7 +8,6 @@
 #include <boost/mpi/environment.hpp>
 #include <mpi.h>
 
-#include <chrono>
 #include <functional>
 #include <limits>
 
@@ -19,28 +19,11 @@ namespace mpi = boost::mpi;
 namespace
 {
 
-//- Adds the wall time of its scope to a total.
-class Timer
-{
-public:
-    //- Start timing into total.
-    explicit Timer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-
-    //- Stop and add.
-    ~Timer() { total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-
-private:
-    //- The total.
-    double& total_;
-    //- Start of the scope.
-    std::chrono::steady_clock::time_point start_;
-};
-
 //- Reduce values element-wise in place with op over the ranks of comm, timed into seconds.
 void allReduce(const mpi::communicator& comm, std::vector<double>& values, MPI_Op op, double& seconds)
 {
     if (values.empty()) return;
-    Timer timer(seconds);
+    ScopeTimer timer(seconds);
     MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, op, comm);
 }
 
@@ -81,14 +64,14 @@ void Communicator::abort(int code)
 double Communicator::sum(double value) const
 {
     if (!comm_) return value;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, std::plus<double>()) : value;
 }
 
 long Communicator::sum(long value) const
 {
     if (!comm_) return value;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, std::plus<long>()) : value;
 }
 
@@ -100,21 +83,21 @@ void Communicator::sum(std::vector<double>& values) const
 double Communicator::max(double value) const
 {
     if (!comm_) return value;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, mpi::maximum<double>()) : value;
 }
 
 long Communicator::max(long value) const
 {
     if (!comm_) return value;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, mpi::maximum<long>()) : value;
 }
 
 double Communicator::min(double value) const
 {
     if (!comm_) return value;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, mpi::minimum<double>()) : value;
 }
 
@@ -131,14 +114,14 @@ void Communicator::max(std::vector<double>& values) const
 bool Communicator::any(bool value) const
 {
     if (!comm_) return value;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     return comm_ ? mpi::all_reduce(*comm_, value, std::logical_or<bool>()) : value;
 }
 
 std::vector<double> Communicator::gather(double value) const
 {
     if (!comm_) return {value};
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     std::vector<double> values;
     mpi::all_gather(*comm_, value, values);
     return values;
@@ -162,7 +145,7 @@ void Communicator::throwIfAnyFailed(const std::string& reason, const std::string
 std::vector<int> Communicator::exchangeCounts(const std::vector<int>& counts) const
 {
     if (!comm_) return counts;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     std::vector<int> received(static_cast<size_t>(size_));
     MPI_Alltoall(counts.data(), 1, MPI_INT, received.data(), 1, MPI_INT, *comm_);
     return received;
@@ -176,7 +159,7 @@ std::vector<double> Communicator::allToAll
 ) const
 {
     if (!comm_) return send;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     std::vector<int> sendAt(static_cast<size_t>(size_), 0);
     std::vector<int> receiveAt(static_cast<size_t>(size_), 0);
     int total = 0;
@@ -203,7 +186,7 @@ void Communicator::exchange
 ) const
 {
     if (!comm_ || ranks.empty()) return;
-    Timer timer(seconds_);
+    ScopeTimer timer(seconds_);
     std::vector<MPI_Request> requests(2*ranks.size());
     for (size_t k = 0; k < ranks.size(); ++k)
     {

@@ -4,8 +4,6 @@
 // otherwise. Every reduction here is collective in a parallel run: all ranks
 // call it, in the same order; in a serial run each returns its argument.
 
-#include "core/Dimension.H"
-
 #include <memory>
 #include <string>
 #include <vector>

@@ -44,8 +44,11 @@ Decomposition Decomposition::build
     // The open regions: node index, first rank, number of ranks.
     struct Region
     {
+        //- Index of the region's node in the cut tree.
         int node;
+        //- The first rank the region is shared among.
         int firstRank;
+        //- Number of ranks it is shared among.
         int ranks;
     };
     std::vector<Region> open{{0, 0, parts}};

@@ -22,6 +22,7 @@ public:
     //- The selection table, built from the method's coefficient block.
     using Selector = RunTimeSelectionTable<DecompositionMethod, const Dictionary&>;
 
+    //- Destroyed through a pointer to the base.
     virtual ~DecompositionMethod() = default;
 
     //- Build the method named by 'method' in decomposeParDict (whose keys it checks).

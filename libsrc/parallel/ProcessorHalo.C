@@ -23,11 +23,4 @@ ProcessorHalo::ProcessorHalo(std::vector<std::vector<Copy>> outgoing, const Comm
     receive_.resize(ranks_.size());
 }
 
-size_t ProcessorHalo::sent() const
-{
-    size_t total = 0;
-    for (const auto& list : outgoing_) total += list.size();
-    return total;
-}
-
 } // namespace gsph

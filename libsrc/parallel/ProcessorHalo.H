@@ -41,12 +41,6 @@ public:
     //- Number of copies received.
     size_t received() const { return received_; }
 
-    //- Number of copies sent.
-    size_t sent() const;
-
-    //- Number of ranks exchanged with.
-    size_t neighbours() const { return ranks_.size(); }
-
     //- Refresh the received copies of field, written from index first on,
     //- each sent value being map(value, copy); skip(k) says whether received
     //- copy k keeps its value. Collective among the neighbours.

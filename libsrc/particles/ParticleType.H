@@ -7,8 +7,8 @@ namespace gsph
 //- Material particles move with the flow; boundary particles are prescribed walls.
 enum ParticleType : int
 {
-    material = 0,
-    boundary = 1
+    material = 0,   //!< moves with the flow
+    boundary = 1    //!< a wall, gate or plug particle with prescribed motion
 };
 
 } // namespace gsph

@@ -16,9 +16,6 @@ public:
     //- Plots written into plotsDir (created on the first plot).
     explicit Gnuplot(std::filesystem::path plotsDir);
 
-    //- The folder of the scripts and PNGs.
-    const std::filesystem::path& plotsDir() const { return plotsDir_; }
-
     //- Write <name>.gp (a width x height pixel pngcairo terminal, the output, then body), run gnuplot in the plots folder, return <name>.png; error if gnuplot is absent or fails.
     std::filesystem::path plot
     (

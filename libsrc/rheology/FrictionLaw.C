@@ -9,6 +9,19 @@
 namespace gsph
 {
 
+namespace
+{
+
+//- The density in the inertial number: the grains' rhoS, or the bulk's phi rhoS (inertialNumberDensity).
+scalar readInertialDensity(const Dictionary& coeffs)
+{
+    const scalar rhoS = coeffs.getBounded<double>("rhoS", 1e-6, 1e6);
+    const scalar phi = coeffs.getOrDefaultBounded<double>("phi", 1.0, 1e-3, 1.0);
+    return coeffs.getChoice("inertialNumberDensity", {"grain", "bulk"}) == "grain" ? rhoS : phi*rhoS;
+}
+
+} // namespace
+
 scalar FrictionLaw::readCoefficient
 (
     const Dictionary& dict,
@@ -39,12 +52,10 @@ std::vector<std::string> FrictionLaw::keys()
 FrictionLaw::FrictionLaw(const Dictionary& coeffs)
 :
     d_(coeffs.getBounded<double>("d", 1e-9, 1.0)),
-    rhoS_(coeffs.getBounded<double>("rhoS", 1e-6, 1e6)),
-    phi_(coeffs.getOrDefaultBounded<double>("phi", 1.0, 1e-3, 1.0)),
     I0_(coeffs.getBounded<double>("I0", 1e-9, 1e3)),
     muS_(readCoefficient(coeffs, "muS", "thetaS")),
     mu2_(readCoefficient(coeffs, "mu2", "theta2")),
-    rhoI_(0)
+    rhoI_(readInertialDensity(coeffs))
 {
     if (!(mu2_ > muS_))
     {
@@ -55,9 +66,6 @@ FrictionLaw::FrictionLaw(const Dictionary& coeffs)
             coeffs.where(coeffs.found("mu2") ? "mu2" : "theta2")
         );
     }
-    const std::string density =
-        coeffs.getChoice("inertialNumberDensity", {"grain", "bulk"});
-    rhoI_ = density == "grain" ? rhoS_ : phi_*rhoS_;
 }
 
 scalar FrictionLaw::inertialNumber(scalar gammaDot, scalar p) const

@@ -50,10 +50,6 @@ public:
 private:
     //- Grain diameter (m).
     scalar d_;
-    //- Grain density (kg/m^3).
-    scalar rhoS_;
-    //- Solid volume fraction.
-    scalar phi_;
     //- I_0.
     scalar I0_;
     //- Static friction coefficient.

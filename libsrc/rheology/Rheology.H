@@ -21,6 +21,7 @@ public:
     //- The selection table of rheologies, built from their coefficient dictionary.
     using Selector = RunTimeSelectionTable<Rheology, const Dictionary&>;
 
+    //- Destroyed through a pointer to the base.
     virtual ~Rheology() = default;
 
     //- Build the model named by key 'rheology' of dict, from its '<name>Coeffs' block.

@@ -122,9 +122,6 @@ public:
     //- The boundary conditions, to restore the outlets' state on a restart.
     BoundaryConditions& boundaries() { return boundaries_; }
 
-    //- Gravity.
-    const Vector& gravity() const { return gravity_; }
-
     //- The derived per-particle fields for output (pressure, speed, strain rate, I, mu, eta).
     FieldData derivedFields() const;
 

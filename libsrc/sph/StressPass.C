@@ -82,7 +82,7 @@ void StressPass::computeStressOverRho2
     const size_t nReal = particles.nReal();
     const scalar* rho = particles.density.data();
     const int* type = particles.type.data();
-    treatment_->stress(particles, inputs(geometry, nReal), rheology_, tau_);
+    treatment_->stress(particles, inputs(geometry, nReal), tau_);
     const Tensor* L = geometry.velocityGradient().data();
     forEachParticle(nReal, [&](size_t i)
     {

@@ -88,7 +88,6 @@ void StressRelaxation::stress
 (
     const ParticleSet& particles,
     const StressInputs& in,
-    const Rheology& rheology,
     std::vector<Tensor>& tau
 ) const
 {

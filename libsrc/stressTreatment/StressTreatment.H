@@ -40,6 +40,7 @@ public:
     //- The selection table, built from the coefficient block, the rheology, rho0 and c0.
     using Selector = RunTimeSelectionTable<StressTreatment, const Dictionary&, const Rheology&, scalar, scalar>;
 
+    //- Destroyed through a pointer to the base.
     virtual ~StressTreatment() = default;
 
     //- Build the treatment named by 'stressTreatment' in dict (default for non-frictional rheologies: viscosityCap without a cap).
@@ -62,7 +63,6 @@ public:
     (
         const ParticleSet& particles,
         const StressInputs& in,
-        const Rheology& rheology,
         std::vector<Tensor>& tau
     ) const = 0;
 

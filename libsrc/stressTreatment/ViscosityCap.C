@@ -37,7 +37,6 @@ void ViscosityCap::stress
 (
     const ParticleSet& particles,
     const StressInputs& in,
-    const Rheology& rheology,
     std::vector<Tensor>& tau
 ) const
 {

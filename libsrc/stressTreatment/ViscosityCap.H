@@ -32,7 +32,6 @@ public:
     (
         const ParticleSet& particles,
         const StressInputs& in,
-        const Rheology& rheology,
         std::vector<Tensor>& tau
     ) const override;
 

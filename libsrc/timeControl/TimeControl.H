@@ -27,9 +27,6 @@ public:
     //- Start time (used when startFrom is startTime).
     scalar startTime() const { return startTime_; }
 
-    //- End time.
-    scalar endTime() const { return endTime_; }
-
     //- Courant number C_r of eq 23.
     scalar courant() const { return courant_; }
 

@@ -25,6 +25,7 @@ public:
     //- The selection table, built from the scheme's coefficient block.
     using Selector = RunTimeSelectionTable<TimeIntegrator, const Dictionary&>;
 
+    //- Destroyed through a pointer to the base.
     virtual ~TimeIntegrator() = default;
 
     //- Build the scheme named by 'timeScheme' in system/sphSchemes (default predictorCorrector).

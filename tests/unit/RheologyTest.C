@@ -443,7 +443,7 @@ TEST(StressTreatment, ViscosityCapStress)
         gd[i] = StressTreatment::magnitude(StressTreatment::deviatoricStrainRate(L[i]));
     }
     std::vector<Tensor> tau(2);
-    t->stress(particles, StressInputs{L, gd, p, eta, 2}, *r, tau);
+    t->stress(particles, StressInputs{L, gd, p, eta, 2}, tau);
     EXPECT_LT((tau[0] - 20*StressTreatment::deviatoricStrainRate(L[0])).norm(), 1e-12);
     EXPECT_LT((tau[1] - 4*StressTreatment::deviatoricStrainRate(L[1])).norm(), 1e-12);
     // Simple shear u = (3 y, 0): gammaDot = L + L^T has off-diagonal 3, |.| = sqrt(1/2 * 2 * 9) = 3.
@@ -536,7 +536,7 @@ TEST(StressTreatment, StressRelaxationRespectsThePlasticLimit)
         {
             t->advance(particles, extraAtStart, in, *r, dt);
             std::vector<Tensor> tau(n);
-            t->stress(particles, in, *r, tau);
+            t->stress(particles, in, tau);
             for (size_t i = 0; i < n; ++i)
             {
                 const scalar limit = r->friction(gd[i], p[i])*p[i];
@@ -582,7 +582,7 @@ struct CarriedStress
         const StressInputs in{Ls, gd, ps, eta, 1};
         const auto start = particles.extra;
         treatment->advance(particles, start, in, *rheology, dt);
-        treatment->stress(particles, in, *rheology, tau);
+        treatment->stress(particles, in, tau);
         return tau[0];
     }
 
@@ -689,7 +689,7 @@ TEST(StressTreatment, CarriedStressRotatesWithTheCurrentStress)
         plastic.treatment->advance(plastic.particles, previous, in, *plastic.rheology, 2*dt);
         previous = current;
     }
-    plastic.treatment->stress(plastic.particles, in, *plastic.rheology, tau);
+    plastic.treatment->stress(plastic.particles, in, tau);
     const Tensor exact = rotated(steps*dt);
     EXPECT_NEAR(StressTreatment::magnitude(tau[0]), 100, 0.5);
     EXPECT_LT((tau[0] - exact).norm(), 0.02*exact.norm());
@@ -759,13 +759,13 @@ TEST(StressTreatment, StressRelaxationTendsToViscousStress)
     std::vector<Tensor> tau(1);
 
     t->advance(particles, start, in, *r, 100*eta/G);
-    t->stress(particles, in, *r, tau);
+    t->stress(particles, in, tau);
     const Tensor viscous = eta*StressTreatment::deviatoricStrainRate(L);
     EXPECT_LT((tau[0] - viscous).norm(), 1e-9*viscous.norm());
 
     const scalar dt = 1e-6*eta/G;
     t->advance(particles, start, in, *r, dt);
-    t->stress(particles, in, *r, tau);
+    t->stress(particles, in, tau);
     const Tensor elastic = G*dt*StressTreatment::deviatoricStrainRate(L);
     EXPECT_LT((tau[0] - elastic).norm(), 1e-5*elastic.norm());
 }
