@@ -1,6 +1,5 @@
 #pragma once
-// Names of time directories, written, listed and matched as OpenFOAM does,
-// and the processor<N> directories of a decomposed case.
+// Names of time directories, written, listed and matched as OpenFOAM does.
 
 #include "core/Dimension.H"
 
@@ -26,11 +25,5 @@ bool sameTime(scalar a, scalar b);
 
 //- The name of the time of times (as listTimes gives them) that is t, or "" if none is.
 std::string findTime(const std::vector<std::pair<scalar, std::string>>& times, scalar t);
-
-//- The folder processor<rank> of a decomposed case.
-std::filesystem::path processorDirectory(const std::filesystem::path& caseDir, int rank);
-
-//- The folders processor0, processor1, ... of caseDir, up to the first missing one.
-std::vector<std::filesystem::path> processorDirectories(const std::filesystem::path& caseDir);
 
 } // namespace gsph

@@ -4,6 +4,7 @@
 #include "io/Dictionary.H"
 #include "io/TimeName.H"
 #include "parallel/Communicator.H"
+#include "parallel/ProcessorDirectories.H"
 
 namespace gsph
 {

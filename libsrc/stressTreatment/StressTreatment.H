@@ -6,6 +6,7 @@
 
 #include "core/Dimension.H"
 #include "core/RunTimeSelectionTable.H"
+#include "stressTreatment/StressInputs.H"
 
 #include <memory>
 #include <string>
@@ -17,21 +18,6 @@ namespace gsph
 class Dictionary;
 class ParticleSet;
 class Rheology;
-
-//- Per-particle kinematics and material state a treatment works from.
-struct StressInputs
-{
-    //- Velocity gradient L_ab = d u_a / d x_b.
-    const std::vector<Tensor>& velocityGradient;
-    //- Magnitude of the deviatoric strain rate (eq 14).
-    const std::vector<scalar>& strainRate;
-    //- Granular pressure, clipped at zero.
-    const std::vector<scalar>& pressure;
-    //- Effective viscosity of the rheology (uncapped).
-    const std::vector<scalar>& viscosity;
-    //- Number of particles to treat.
-    size_t n;
-};
 
 //- Turns the rheology's viscosity into the stress the momentum equation uses.
 class StressTreatment

@@ -19,6 +19,7 @@
 #include "io/TimeName.H"
 #include "parallel/Communicator.H"
 #include "parallel/Decomposition.H"
+#include "parallel/ProcessorDirectories.H"
 #include "parallel/DecompositionMethod.H"
 #include "parallel/ParticleWeights.H"
 #include "parallel/ProcessorDomain.H"

@@ -10,6 +10,7 @@
 #include "io/Dictionary.H"
 #include "io/TimeDirectory.H"
 #include "io/TimeName.H"
+#include "parallel/ProcessorDirectories.H"
 #include "timeControl/TimeControl.H"
 
 #include <algorithm>
