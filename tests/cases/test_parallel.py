@@ -35,7 +35,6 @@ same case:
 
 import os
 import re
-import shutil
 import signal
 import subprocess
 import sys
