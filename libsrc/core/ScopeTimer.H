@@ -1,6 +1,6 @@
 #pragma once
 // Wall time of a scope, added to a running total when the scope ends: the
-// profiler's parts of a step and the communicator's time in collectives.
+// profiler's parts of a step and the communicator's time in communication.
 
 #include <chrono>
 

@@ -20,8 +20,9 @@
    makes the folder;
 5. the 3D channel's wallFrictionRun gives the 3D walls of particles the
    angle asked and 5 tau_c of end time, and the 2D width-averaged walls the
-   angle and the spacing (plane strain at 0), and refuses an unknown model
-   or an angle outside [0, 90) naming what it takes, before it makes the
+   angle and the spacing (plane strain at 0), leaves a folder already set
+   up as it is (the sweep resumes), and refuses an unknown model or an
+   angle outside [0, 90) naming what it takes, before it makes the
    folder."""
 
 import math
@@ -178,6 +179,10 @@ def wall_friction_run(top):
     check(gsphDictionary.entry(control, "writeVtk") == "no"
           and not os.path.exists(os.path.join(solid, "system", "rsmCompareDict")),
           "wallFrictionRun: no VTK and no reference surfaces")
+    code, out = script(run, solid, "3D", "35")
+    check(code == 0 and gsphDictionary.number(walls, "thetaW", within="sideWalls") == 12
+          and not os.path.exists(solid + ".setup"),
+          "wallFrictionRun: a folder already set up is left as it is, and no scratch folder stays (%s)" % out.strip())
     planar = os.path.join(top, "wall2D")
     code, out = script(run, planar, "2D0.002", "20.9")
     check(code == 0, "wallFrictionRun sets up 2D at 2 mm, 20.9 deg (%s)" % out.strip())

@@ -19,9 +19,9 @@
 #include "io/TimeName.H"
 #include "parallel/Communicator.H"
 #include "parallel/Decomposition.H"
-#include "parallel/ProcessorDirectories.H"
 #include "parallel/DecompositionMethod.H"
 #include "parallel/ParticleWeights.H"
+#include "parallel/ProcessorDirectories.H"
 #include "parallel/ProcessorDomain.H"
 #include "timeControl/TimeControl.H"
 
