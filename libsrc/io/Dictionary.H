@@ -99,7 +99,7 @@ public:
     void checkKeys(const std::vector<std::string>& allowed) const;
 
 private:
-    //- The recursive-descent parser that fills dictionaries (defined in Dictionary.C).
+    //- The recursive-descent parser that fills dictionaries (io/DictionaryParser.H).
     class Parser;
 
     //- One lexical token of the dictionary text.

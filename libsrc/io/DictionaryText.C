@@ -1,0 +1,77 @@
+#include "io/DictionaryText.H"
+
+#include <fstream>
+#include <iterator>
+#include <system_error>
+
+namespace gsph
+{
+
+namespace dictionaryText
+{
+
+namespace fs = std::filesystem;
+
+std::string location(const std::string& file, int line, const std::string& key)
+{
+    std::string text = "file '" + file + "'";
+    if (line > 0)
+    {
+        text += ", line " + std::to_string(line);
+    }
+    if (!key.empty())
+    {
+        text += ", key '" + key + "'";
+    }
+    return text;
+}
+
+
+std::string joinPath(const std::string& path, const std::string& key)
+{
+    return path.empty() ? key : path + "/" + key;
+}
+
+
+std::string joinWords(const std::vector<std::string>& words)
+{
+    if (words.empty())
+    {
+        return "(none)";
+    }
+    std::string text = words.front();
+    for (std::size_t i = 1; i < words.size(); ++i)
+    {
+        text += " " + words[i];
+    }
+    return text;
+}
+
+
+bool readText(const fs::path& file, std::string& text)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+    {
+        return false;
+    }
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+    {
+        return false;
+    }
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return !in.bad();
+}
+
+
+std::string canonicalName(const fs::path& file)
+{
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(file, ec);
+    return ec ? file.lexically_normal().string() : canonical.string();
+}
+
+} // namespace dictionaryText
+
+} // namespace gsph

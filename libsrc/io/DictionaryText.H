@@ -1,0 +1,32 @@
+#pragma once
+// The text helpers that Dictionary and its Parser share: where an entry is
+// (file, line, key path), lists of words in messages, and reading a file.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gsph
+{
+
+namespace dictionaryText
+{
+
+//- "file 'F', line N, key 'K'", leaving out the line if 0 and the key if empty.
+std::string location(const std::string& file, int line, const std::string& key);
+
+//- The slash-separated path of key inside the dictionary at path.
+std::string joinPath(const std::string& path, const std::string& key);
+
+//- The words separated by single spaces, or "(none)" if there are none.
+std::string joinWords(const std::vector<std::string>& words);
+
+//- The text of a file, or false if it cannot be read.
+bool readText(const std::filesystem::path& file, std::string& text);
+
+//- The canonical form of an existing path (for include-cycle detection).
+std::string canonicalName(const std::filesystem::path& file);
+
+} // namespace dictionaryText
+
+} // namespace gsph
