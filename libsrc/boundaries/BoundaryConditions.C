@@ -20,6 +20,19 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
         {
             const Dictionary& group = groups.subDict(name);
             motions_.emplace_back(group);
+            for (size_t k = 0; k + 1 < motions_.size(); ++k)
+            {
+                if (motions_[k].group() == motions_.back().group())
+                {
+                    throw FatalError
+                    (
+                        "each boundary needs a group of its own: group " + std::to_string(motions_.back().group())
+                      + " is also the group of boundary '" + names_[k] + "'",
+                        group.where("group")
+                    );
+                }
+            }
+            names_.push_back(name);
             frictions_.emplace_back(group);
             if (frictions_.back().kind() == WallFriction::Kind::coulomb
              && motions_.back().kind() == BoundaryMotion::Kind::translating)
@@ -49,6 +62,11 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
                     periodic.where(axes[d])
                 );
             }
+            if (!(range[1] > range[0]))
+            {
+                throw FatalError("expected (min max) with max > min, found " + periodic.get<std::string>(axes[d]),
+                                 periodic.where(axes[d]));
+            }
             halo_.setPeriodic(d, range[0], range[1]);
         }
     }
@@ -68,6 +86,31 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
         if (!(domainMax_.array() > domainMin_.array()).all())
         {
             throw FatalError("domain max must exceed min in every direction", domain.where("max"));
+        }
+    }
+}
+
+void BoundaryConditions::checkGroups(const ParticleSet& particles, scalar startTime, const Dictionary& dict) const
+{
+    const Communicator& comm = Communicator::world();
+    for (size_t k = 0; k < motions_.size(); ++k)
+    {
+        // A group removed by a later start time is gone; at time 0 every group is still there.
+        if (startTime > 0 && motions_[k].removedAt(startTime)) continue;
+        long count = 0;
+        for (size_t i = 0; i < particles.nReal(); ++i)
+        {
+            if (particles.type[i] == boundary && particles.group[i] == motions_[k].group()) ++count;
+        }
+        // Over every rank of a decomposed run.
+        if (comm.sum(count) == 0)
+        {
+            throw FatalError
+            (
+                "no boundary particle of the start time has group " + std::to_string(motions_[k].group())
+              + " (field 'group'), so boundary '" + names_[k] + "' would act on nothing",
+                dict.subDict("boundaries").subDict(names_[k]).where("group")
+            );
         }
     }
 }

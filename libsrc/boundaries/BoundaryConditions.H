@@ -9,6 +9,7 @@
 #include "boundaries/WallFriction.H"
 #include "neighbours/Halo.H"
 
+#include <string>
 #include <vector>
 
 namespace gsph
@@ -23,6 +24,10 @@ class BoundaryConditions
 public:
     //- Read from constant/boundaryProperties; initial particles set the default domain.
     BoundaryConditions(const Dictionary& dict, const ParticleSet& initial);
+
+    //- Error naming its group key if a listed boundary has no boundary particle
+    //- at startTime (unless removed by then, after time 0; collective); dict is the one read.
+    void checkGroups(const ParticleSet& particles, scalar startTime, const Dictionary& dict) const;
 
     //- Set the prescribed velocity of every boundary particle at time t.
     void applyVelocity(ParticleSet& particles, scalar t) const;
@@ -68,6 +73,8 @@ private:
     //- must lie on one side of each (or on it).
     void readSymmetryPlanes(const Dictionary& planes, const ParticleSet& initial);
 
+    //- Name of each listed boundary (as motions_).
+    std::vector<std::string> names_;
     //- Motion of each listed group.
     std::vector<BoundaryMotion> motions_;
     //- Wall condition of each listed group (as motions_).

@@ -46,10 +46,17 @@ Application::Application
     common.add(extra);
     try
     {
-        const auto style = po::command_line_style::unix_style
-            | po::command_line_style::allow_long_disguise;
-        po::store(po::parse_command_line(argc, argv, common, style), options_);
+        // Options spelt out in full (no guessing of abbreviations) and no words
+        // besides them (none is positional).
+        const auto style = (po::command_line_style::unix_style | po::command_line_style::allow_long_disguise)
+            & ~po::command_line_style::allow_guessing;
+        const po::positional_options_description none;
+        po::store(po::command_line_parser(argc, argv).options(common).style(style).positional(none).run(), options_);
         po::notify(options_);
+    }
+    catch (const po::too_many_positional_options_error&)
+    {
+        throw FatalError("expected only options, found a word that belongs to none (try -help)", "command line of " + name);
     }
     catch (const po::error& e)
     {

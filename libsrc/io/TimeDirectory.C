@@ -131,6 +131,15 @@ TimeDirectory TimeDirectory::read(const std::filesystem::path& dir)
     {
         const Dictionary dict = Dictionary::readFile(uniform);
         result.time = dict.get<double>("value");
+        if (isTimeName(name) && !namesTime(name, result.time))
+        {
+            throw FatalError
+            (
+                "the time directory '" + name + "' holds the state of another time: expected a value that '"
+              + name + "' names, found " + dict.get<std::string>("value"),
+                dict.where("value")
+            );
+        }
         result.timeIndex = dict.getOrDefault<long>("index", 0L);
         for (const auto& key : dict.keys())
         {

@@ -76,6 +76,22 @@ std::vector<std::pair<scalar, std::string>> listTimes(const std::filesystem::pat
     return times;
 }
 
+bool namesTime(const std::string& name, scalar t)
+{
+    // The significant digits of the mantissa: those after its leading zeros.
+    const std::string mantissa = name.substr(0, name.find_first_of("eE"));
+    int digits = 0;
+    bool leading = true;
+    for (const char c : mantissa)
+    {
+        if (c < '0' || c > '9') continue;
+        leading = leading && c == '0';
+        if (!leading) ++digits;
+    }
+    if (digits == 0) return t == 0;
+    return std::isfinite(t) && timeName(t, digits) == name;
+}
+
 bool sameTime(scalar a, scalar b)
 {
     return std::abs(a - b) <= 1e-9*std::max({scalar(1), std::abs(a), std::abs(b)});

@@ -20,6 +20,9 @@ bool isTimeName(const std::string& name);
 //- The time directories of caseDir as (time, name), sorted by time; hidden and non-numeric entries are skipped.
 std::vector<std::pair<scalar, std::string>> listTimes(const std::filesystem::path& caseDir);
 
+//- True if name is time t written to as many significant digits as name shows.
+bool namesTime(const std::string& name, scalar t);
+
 //- True if times a and b name the same time directory (equal within 1e-9 relative).
 bool sameTime(scalar a, scalar b);
 

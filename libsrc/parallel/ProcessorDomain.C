@@ -15,7 +15,7 @@ ProcessorDomain::ProcessorDomain(const Dictionary& dict, Decomposition decomposi
     method_(DecompositionMethod::create(dict)),
     weights_(dict),
     decomposition_(std::move(decomposition)),
-    maxImbalance_(dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6))
+    maxImbalance_(readMaxImbalance(dict))
 {
     const int parts = dict.getBounded<int>("numberOfSubdomains", 1, 1 << 24);
     const Communicator& comm = Communicator::world();
@@ -29,6 +29,21 @@ ProcessorDomain::ProcessorDomain(const Dictionary& dict, Decomposition decomposi
             dict.where("numberOfSubdomains")
         );
     }
+}
+
+double ProcessorDomain::readMaxImbalance(const Dictionary& dict)
+{
+    const double value = dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6);
+    if (value > 0 && value < 1)
+    {
+        throw FatalError
+        (
+            "expected 0 (never rebalance) or a ratio of at least 1 (the fullest rank's load over the mean), found "
+          + dict.get<std::string>("maxImbalance"),
+            dict.where("maxImbalance")
+        );
+    }
+    return value;
 }
 
 double ProcessorDomain::imbalanceOf(const std::vector<double>& loads)

@@ -43,6 +43,9 @@ public:
     //- Particles sent to other ranks so far.
     long migrated() const { return migrated_; }
 
+    //- The key maxImbalance of decomposeParDict (default 1.2): 0, or at least 1.
+    static double readMaxImbalance(const Dictionary& decomposeParDict);
+
     //- Imbalance (largest over the mean) of the per-rank loads.
     static double imbalanceOf(const std::vector<double>& loads);
 
@@ -56,7 +59,7 @@ private:
     ParticleWeights weights_;
     //- The cuts.
     Decomposition decomposition_;
-    //- Imbalance beyond which the cuts are rebuilt (<= 1: never).
+    //- Imbalance beyond which the cuts are rebuilt (0: never).
     double maxImbalance_ = 0;
     //- Last measured imbalance.
     double imbalance_ = 1;

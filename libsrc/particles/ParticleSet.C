@@ -4,6 +4,7 @@
 #include "particles/ParticleType.H"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gsph
 {
@@ -255,14 +256,28 @@ ParticleSet ParticleSet::fromFields(const FieldData& fields, const std::string& 
                 where
             );
         }
-        if (!(p.density[i] > 0) || !(p.mass[i] > 0))
+        const auto fail = [&](const std::string& field, const std::string& expected)
         {
             throw FatalError
             (
-                "particle " + std::to_string(i) + " has non-positive density or mass",
+                "field '" + field + "' of particle " + std::to_string(i) + " (id " + std::to_string(p.id[i])
+              + "): expected " + expected,
                 where
             );
-        }
+        };
+        if (!(p.density[i] > 0) || !std::isfinite(p.density[i])) fail("density", "a positive finite number");
+        if (!(p.mass[i] > 0) || !std::isfinite(p.mass[i])) fail("mass", "a positive finite number");
+        if (!p.position[i].allFinite()) fail("position", "finite components");
+        if (!p.velocity[i].allFinite()) fail("velocity", "finite components");
+        if (p.id[i] < 0) fail("id", "a number of zero or more");
+    }
+    // Each particle's id is its own: it orders the reconstructed fields and the probes.
+    std::vector<int> ids(p.id.begin(), p.id.begin() + static_cast<std::ptrdiff_t>(n));
+    std::sort(ids.begin(), ids.end());
+    const auto twice = std::adjacent_find(ids.begin(), ids.end());
+    if (twice != ids.end())
+    {
+        throw FatalError("field 'id': two particles have id " + std::to_string(*twice) + "; expected each id once", where);
     }
     return p;
 }

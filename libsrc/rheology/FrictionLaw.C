@@ -37,7 +37,9 @@ scalar FrictionLaw::readCoefficient
         (
             "give exactly one of '" + valueKey + "' (a coefficient) or '" + angleKey
           + "' (an angle in degrees)",
-            "file '" + dict.fileName() + "', keys '" + valueKey + "'/'" + angleKey + "'"
+            // Both given: where the second is; neither: the block that needs one.
+            value ? dict.where(dict.lineOf(valueKey) > dict.lineOf(angleKey) ? valueKey : angleKey)
+                  : dict.where(valueKey + "'/'" + angleKey)
         );
     }
     if (value) return dict.getBounded<double>(valueKey, 0.0, 10.0);

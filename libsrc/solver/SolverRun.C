@@ -128,7 +128,7 @@ void SolverRun::checkWalls()
     comm.throwIfAnyFailed(reason, "time " + timeName(t_, 10));
 }
 
-std::string SolverRun::write()
+std::string SolverRun::write(bool timeDirectory)
 {
     Profiler::Scope timer(case_.system->profiler(), Profiler::output);
     const ParticleSet& p = case_.system->particles();
@@ -157,8 +157,9 @@ std::string SolverRun::write()
     }
     for (auto& [name, values] : derived.scalars) out.fields.scalars[name] = std::move(values);
     out.fields.labels["static"] = std::move(isStatic);
-    const auto dir = out.write(case_.timeRoot, case_.control->format(), case_.control->precision());
-    const std::string name = dir.filename().string();
+    const std::string name = timeDirectory
+      ? out.write(case_.timeRoot, case_.control->format(), case_.control->precision()).filename().string()
+      : case_.startName;
     if (vtk_)
     {
         std::vector<Vector> points(p.position.begin(), p.position.begin() + p.nReal());
@@ -334,7 +335,9 @@ int SolverRun::run()
     std::cout << std::flush;
     checkState();
     checkWalls();
-    if (vtk_ && vtk_->entries().empty()) write();
+    // The start's frame of a new VTK series. The initial state gets its derived
+    // fields written beside it; a time a run wrote is left as that run wrote it.
+    if (vtk_ && vtk_->entries().empty()) write(case_.start.timeIndex == 0);
 
     std::string reason = "end time reached";
     while (!control.finished(t_))

@@ -29,8 +29,9 @@ public:
     int run();
 
 private:
-    //- Write the current state as a time directory (and VTK); returns its name.
-    std::string write();
+    //- Write the current state as a time directory (unless timeDirectory is
+    //- false) and as a VTK frame; returns the time directory's name.
+    std::string write(bool timeDirectory = true);
 
     //- Remove written times beyond purgeWrite (the start time is kept).
     void purge();

@@ -6,6 +6,10 @@
 #include "parallel/Communicator.H"
 #include "parallel/ProcessorDirectories.H"
 
+#include <algorithm>
+#include <iostream>
+#include <tuple>
+
 namespace gsph
 {
 
@@ -32,11 +36,14 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
     if (control.startFromLatest()) return times.back().second;
     const std::string name = findTime(times, control.startTime());
     if (!name.empty()) return name;
+    std::string written;
+    for (const auto& time : times) written += " " + time.second;
+    const Dictionary controlDict = readDict(caseDir, "system/controlDict");
     throw FatalError
     (
-        "startFrom startTime, but no time directory for startTime "
-      + std::to_string(control.startTime()),
-        "file '" + (caseDir/"system/controlDict").string() + "'"
+        "startFrom startTime, but no time directory for startTime " + controlDict.getOrDefault<std::string>("startTime", "0")
+      + "; the case's times are" + written,
+        controlDict.where("startTime")
     );
 }
 
@@ -193,15 +200,22 @@ SphCase SphCase::readAt
     c.startName = startName;
     const std::filesystem::path startDir = timeRoot/c.startName;
     c.start = start ? std::move(*start) : TimeDirectory::read(startDir);
+    // Written with every time but the initial one, which particleGen may leave without it.
+    if (c.start.time != 0 && !std::filesystem::exists(startDir/"uniform"/"time"))
+    {
+        throw FatalError
+        (
+            "missing: the run state of the start time (its time, step and the time scheme's state)",
+            FatalError::inFile(startDir/"uniform"/"time")
+        );
+    }
     ParticleSet particles = ParticleSet::fromFields(c.start.fields, "time directory '" + startDir.string() + "'");
 
     const std::filesystem::path boundaryFile = caseDir/"constant/boundaryProperties";
-    BoundaryConditions boundaries
-    (
-        std::filesystem::exists(boundaryFile)
-      ? Dictionary::readFile(boundaryFile) : Dictionary::empty(boundaryFile.string()),
-        particles
-    );
+    const Dictionary boundaryDict = std::filesystem::exists(boundaryFile)
+      ? Dictionary::readFile(boundaryFile) : Dictionary::empty(boundaryFile.string());
+    BoundaryConditions boundaries(boundaryDict, particles);
+    boundaries.checkGroups(particles, c.start.time, boundaryDict);
 
     // The side walls of a narrow channel (absent: plane strain).
     const std::filesystem::path sidewallFile = caseDir/"constant/sidewallProperties";
@@ -232,14 +246,16 @@ SphCase SphCase::readAt
     // Carried model state (e.g. the stress of stressRelaxation, the time
     // scheme's history) from the start time.
     ParticleSet& p = c.system->particles();
+    // The stress treatment's fields come first, then those the time scheme adds.
+    const size_t treatmentFields = p.extraNames.size();
     c.integrator->initialise(p);
-    bool historyFound = true;
+    std::vector<size_t> missing;
     for (size_t k = 0; k < p.extraNames.size(); ++k)
     {
         const auto found = c.start.fields.scalars.find(p.extraNames[k]);
         if (found == c.start.fields.scalars.end())
         {
-            historyFound = false;
+            missing.push_back(k);
             continue;
         }
         if (found->second.size() != p.nReal())
@@ -253,7 +269,36 @@ SphCase SphCase::readAt
         }
         p.extra[k] = found->second;
     }
-    c.integrator->restore(c.start.state, historyFound);
+    // A run writes each model's fields together: some of one model's without
+    // the others is a damaged time. A model's fields all absent (initial
+    // conditions, or a model changed for the resumed run) start afresh.
+    for (const auto& group : {std::tuple<size_t, size_t, std::string>{0, treatmentFields, "stress treatment"},
+                              {treatmentFields, p.extraNames.size(), "time scheme"}})
+    {
+        const size_t begin = std::get<0>(group);
+        const size_t end = std::get<1>(group);
+        const std::string& model = std::get<2>(group);
+        const auto absent = static_cast<size_t>(std::count_if(missing.begin(), missing.end(),
+                                                              [&](size_t k) { return k >= begin && k < end; }));
+        const auto first = std::find_if(missing.begin(), missing.end(), [&](size_t k) { return k >= begin && k < end; });
+        if (absent > 0 && absent < end - begin)
+        {
+            throw FatalError
+            (
+                "missing carried field '" + p.extraNames[*first] + "': the start time holds " + std::to_string(end - begin - absent)
+              + " of the " + std::to_string(end - begin) + " fields the " + model + " carries, which a run writes together;"
+                " resumed from here, the run would not follow the one that wrote it",
+                FatalError::inDirectory(startDir)
+            );
+        }
+        if (absent > 0 && c.start.timeIndex > 0)
+        {
+            std::cout << "Note: the start time holds none of the fields the " << model << " carries ("
+                      << p.extraNames[*first] << " ...); they start afresh, so the run does not follow the one that"
+                      << " wrote it bit for bit\n\n";
+        }
+    }
+    c.integrator->restore(c.start.state, missing.empty());
     if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
     c.system->boundaries().outlets().restore(c.start.state);
     return c;

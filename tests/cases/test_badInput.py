@@ -144,6 +144,15 @@ def set_binary(case, rel, index, fmt, value):
     write_bytes(case, rel, bytes(data))
 
 
+def binary_value(case, rel, index, fmt):
+    """Value number index of a binary field file (struct format fmt)."""
+    import struct
+    data = read_bytes(case, rel)
+    _, _, body = field_layout(data)
+    size = struct.calcsize(fmt)
+    return struct.unpack(fmt, data[body + index * size: body + (index + 1) * size])[0]
+
+
 def drop_last_value(case, rel, size):
     """Remove the last value of a binary field file and lower its count to match."""
     data = read_bytes(case, rel)
@@ -606,6 +615,27 @@ def defects():
                lambda c: set_binary(c, "0/type", 3, "<i", 7), "0", None, ["type", "7"]))
     add(Defect("0/density of a particle negative", S,
                lambda c: set_binary(c, "0/density", 5, "<d", -1550.0), "0", None, ["density"]))
+    add(Defect("particleGenDict: a gate through the column", G,
+               lambda c: replace(c, GEN, "x       0.053;", "x       0.03;"), GEN, "gate/x", ["cuts the material"]))
+    add(Defect("particleGenDict: spacing larger than the tank", G,
+               lambda c: set_value(c, GEN, "spacing", "1"), GEN, "spacing", ["smallest extent"]))
+    add(Defect("particleGenDict: spacing too small to number the sites", G,
+               lambda c: set_value(c, GEN, "spacing", "1e-6"), GEN, "spacing", ["lattice sites"]))
+    add(Defect("sidewallProperties: both muW and thetaW", S,
+               lambda c: (replace(c, SIDE, "thetaW  24.8;", "thetaW  24.8;\n    muW 0.4;"),
+                          entry_line(c, SIDE, "muW"))[1],
+               SIDE, "muW", ["exactly one of"]))
+    add(Defect("0/id: two particles with one id", S,
+               lambda c: set_binary(c, "0/id", 5, "<i", binary_value(c, "0/id", 6, "<i")), "0", None,
+               ["'id'", "two particles"]))
+    add(Defect("0/velocity of a particle not a number", S,
+               lambda c: set_binary(c, "0/velocity", 7, "<d", float("nan")), "0", None, ["'velocity'", "finite"]))
+    add(Defect("0/position of a particle infinite", S,
+               lambda c: set_binary(c, "0/position", 8, "<d", float("inf")), "0", None, ["'position'", "finite"]))
+    add(Defect("boundaryProperties: two boundaries in one group", S,
+               lambda c: replace(c, BOUND, "group   2;", "group   1;"), BOUND, "group", ["walls"]))
+    add(Defect("boundaryProperties: a boundary whose group has no particle", S,
+               lambda c: replace(c, BOUND, "group   2;", "group   5;"), BOUND, "group", ["no boundary particle"]))
     add(Defect("boundaryProperties: domain excluding the walls (fails at time 0)", S,
                lambda c: append(c, BOUND, "\ndomain\n{\n    min (0 0);\n    max (1 1);\n}\n") and None,
                None, None, ["left the domain", "particle"]))
@@ -651,6 +681,14 @@ def main():
         out = run("granularSPHFoam", sane)
         check("End" in out and os.path.isdir(os.path.join(sane, "0.02")),
               "the unmodified case runs to endTime")
+
+        # The command line: an abbreviation is not guessed, a stray word is refused.
+        for args, words in ((["-o"], "unrecognised option '-o'"), (["stray"], "belongs to none")):
+            case = os.path.join(work, "commandLine" + args[0])
+            shutil.copytree(base_gen, case)
+            out = run("particleGen", case, *args, expect=1)
+            check("FATAL ERROR" in out and words in out and not os.path.exists(os.path.join(case, "0")),
+                  "particleGen %s: refused (%s), nothing written" % (" ".join(args), words))
 
         battery = defects()
         failed = [x.name for x in battery if not try_defect(x, base_solver, base_gen, work)]

@@ -61,6 +61,12 @@ for name, (spacing, l0, h0) in CASES.items():
         check(all(b[1] <= a[1] + spacing for a, b in zip(surface, surface[1:])),
               "a0.46: the surface falls towards the front (within one spacing)")
     if name == "a3.2":
+        # The run stops at 1.5 tau_c: the tutorial's times 2 and 3 tau_c are beyond it.
+        out = run("rsmCompare", case, expect=1)
+        check("beyond the last time" in out and "'times'" in out
+              and not os.path.exists(os.path.join(case, "postProcessing", "rsmCompare")),
+              "a3.2: rsmCompare refuses times the run did not reach, and writes nothing")
+        set_entry(case, "system/rsmCompareDict", "times", "(1 final)")
         out = run("rsmCompare", case)
         check(os.path.isfile(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")),
               "a3.2: rsmCompare wrote its table")

@@ -336,13 +336,44 @@ def main():
         with open(density, "w") as f:
             f.write(text[:start + first.start()] + "-1" + text[start + first.end():])
         out = run_parallel(2, "granularSPHFoam", bare, "-parallel", expect=None)
-        check("processor 1" in out and "non-positive density" in out and "processor1" in out
+        check("processor 1" in out and "field 'density'" in out and "processor1" in out
               and out.count("FATAL ERROR") == 1,
               "a bad density on processor 1 only: its message, once, naming its time directory\n" + out[-800:])
         decompose_dict(bare, 2, "metis")
         out = run("decomposePar", bare, "-force", expect=1)
         check("decomposeParDict" in out and "recursiveBisection" in out and "slabs" in out,
               "an unknown method: the file and the valid names\n" + out[-600:])
+        decompose_dict(bare, 2, "recursiveBisection", "maxImbalance 0.5;\n")
+        out = run("decomposePar", bare, "-force", expect=1)
+        check("decomposeParDict" in out and "'maxImbalance'" in out and "0.5" in out,
+              "maxImbalance between 0 and 1: an error naming the file and the key\n" + out[-600:])
+        # A decomposition that fails keeps the one it would have replaced.
+        decompose_dict(bare, 100000, "recursiveBisection")
+        out = run("decomposePar", bare, "-force", expect=1)
+        check("'numberOfSubdomains'" in out and "at most one subdomain per particle" in out,
+              "more subdomains than particles: an error naming the key\n" + out[-600:])
+        check(os.path.isdir(os.path.join(bare, "processor1", "0")) and not os.path.exists(os.path.join(bare, "processor2")),
+              "and the earlier decomposition is kept as it was")
+        # reconstructPar with a processor directory missing: an error, and the case's times untouched.
+        decompose_dict(bare, 2, "recursiveBisection")
+        run("decomposePar", bare, "-force")
+        with open(os.path.join(bare, "0", "position"), "rb") as f:
+            whole = f.read()
+        os.rename(os.path.join(bare, "processor1"), os.path.join(bare, "set-aside"))
+        out = run("reconstructPar", bare, expect=1)
+        check("decomposed into 2 subdomains" in out and "1 processor directories" in out,
+              "reconstructPar without processor1: an error saying what is missing\n" + out[-600:])
+        with open(os.path.join(bare, "0", "position"), "rb") as f:
+            check(f.read() == whole, "and the time it would have rebuilt is left as it was")
+        os.rename(os.path.join(bare, "set-aside"), os.path.join(bare, "processor1"))
+        state = os.path.join(bare, "processor1", "0", "uniform", "time")
+        with open(state) as f:
+            text = f.read()
+        with open(state, "w") as f:
+            f.write(re.sub(r"^index\s+\d+;", "index       7;", text, flags=re.MULTILINE))
+        out = run("reconstructPar", bare, expect=1)
+        check("disagree on the time" in out and state in out,
+              "processors holding different steps of one time: an error naming the file\n" + out[-600:])
 
         print("parallel test took %.1f s" % (time.time() - started))
 

@@ -6,17 +6,20 @@ with a carried stress (granular a = 3.2 collapse, elastoPlastic: the stress
 leaps with the velocity) and without (water dam break), whose level n-1 and
 Euler cycle are written with every time.  startFrom startTime with the startTime
 of a written time resumes from that time and again ends bit for bit identical;
-startFrom startTime with a time that was not written is a fatal error."""
+startFrom startTime with a time that was not written is a fatal error, and so
+is a start time whose run state is another time's or missing, or which lacks
+one of the carried fields; a restart never rewrites its start time."""
 
 import filecmp
 import os
 import re
+import shutil
 import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import (case_folder, check, copy_case, run, same_time_directory, set_entry,  # noqa: E402
-                      stale_entries, times)
+                      snapshot, snapshot_changes, stale_entries, times)
 
 TUTORIAL = "granularDamBreak/a3.2"
 CONTROL = "system/controlDict"
@@ -33,6 +36,15 @@ def same_vtk(a, b, what):
               if not filecmp.cmp(os.path.join(va, f), os.path.join(vb, f), shallow=False)]
     check(not differ, "%s: VTK/ files identical bit for bit%s"
           % (what, " (differ: %s)" % " ".join(differ) if differ else ""))
+
+
+def replace_in(path, old, new):
+    """Replace the text old, which must be there, by new in the file path."""
+    with open(path) as f:
+        text = f.read()
+    check(old in text, "setup: %r in %s" % (old, path))
+    with open(path, "w") as f:
+        f.write(text.replace(old, new))
 
 
 def no_leftovers(case):
@@ -120,6 +132,37 @@ def main():
         check("FATAL ERROR" in out and os.path.join(missing, CONTROL) in out,
               "startFrom startTime 0.015 (not written) is a fatal error naming the controlDict")
         check(times(missing) == before, "and it writes no time directory")
+
+        # A restart leaves its start time as the run that wrote it left it, even
+        # in a copy under another name, which starts a VTK series of its own.
+        renamed = os.path.join(top, "renamed")
+        shutil.copytree(full, renamed)
+        set_entry(renamed, CONTROL, "startFrom", "startTime")
+        set_entry(renamed, CONTROL, "startTime", HALF)
+        before = snapshot(os.path.join(renamed, HALF))
+        run("granularSPHFoam", renamed)
+        added, removed, changed = snapshot_changes(before, snapshot(os.path.join(renamed, HALF)))
+        check(not (added or removed or changed),
+              "the start time %s is not rewritten (added %s, removed %s, changed %s)" % (HALF, added, removed, changed))
+        same_time_directory(os.path.join(full, T), os.path.join(renamed, T),
+                            "final time %s of the renamed copy resumed from %s" % (T, HALF))
+
+        # A damaged start time: a fatal error naming what is wrong, and nothing written.
+        for label, damage, words in (
+                ("another time's state", lambda d: replace_in(os.path.join(d, "uniform", "time"), "value       0.02;",
+                                                              "value       0.5;"), ("uniform", "'value'", "0.5")),
+                ("no run state", lambda d: os.remove(os.path.join(d, "uniform", "time")), ("uniform", "missing")),
+                ("a carried field missing", lambda d: os.remove(os.path.join(d, "stressXY0")), ("'stressXY0'",))):
+            damaged = copy_case(full, top, "damaged_" + label.replace(" ", "_").replace("'", ""))
+            set_entry(damaged, CONTROL, "startFrom", "startTime")
+            set_entry(damaged, CONTROL, "startTime", HALF)
+            damage(os.path.join(damaged, HALF))
+            before = snapshot(damaged)
+            out = run("granularSPHFoam", damaged, expect=1)
+            check("FATAL ERROR" in out and os.path.join(damaged, HALF) in out and all(w in out for w in words),
+                  "start time with %s: a fatal error naming its directory and %s\n%s" % (label, words, out[-500:]))
+            added, removed, changed = snapshot_changes(before, snapshot(damaged))
+            check(not (added or removed or changed), "start time with %s: nothing written" % label)
 
     verlet_restart()
     print("restart test took %.1f s" % (time.time() - started))

@@ -85,4 +85,25 @@ TEST(TimeName, ListTimesOfMissingCaseThrows)
     }
 }
 
+
+TEST(TimeName, NamesTimeAtTheDigitsTheNameShows)
+{
+    // Every name timeName writes, at any precision, names the time it was written from.
+    for (const scalar t : {0.0, 1e-05, 0.005, 0.0125, 0.1 + 0.2, 0.6574999999, 2.0, 1234.5678901})
+    {
+        for (int precision = 1; precision <= 17; ++precision)
+        {
+            EXPECT_TRUE(namesTime(timeName(t, precision), t)) << t << " at precision " << precision;
+        }
+    }
+    // A value that does not round to the name at its digits is another time's
+    // (0.011 does round to "0.01" at one digit, and so may have written it).
+    EXPECT_TRUE(namesTime("0.01", 0.011));
+    EXPECT_FALSE(namesTime("0.01", 0.5));
+    EXPECT_FALSE(namesTime("0.01", 0.016));
+    EXPECT_FALSE(namesTime("0.0125", 0.0126));
+    EXPECT_FALSE(namesTime("0", 1e-12));
+    EXPECT_FALSE(namesTime("1e-05", 2e-05));
+}
+
 } // namespace timeNameTest

@@ -78,7 +78,7 @@ int main(int argc, char** argv)
             const auto method = DecompositionMethod::create(dict);
             const ParticleWeights weights(dict);
             // Checked here, used by the solver's rebalancing.
-            dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6);
+            ProcessorDomain::readMaxImbalance(dict);
             const TimeControl control(Dictionary::readFile(caseDir/"system/controlDict"));
 
             std::vector<fs::path> existing;
@@ -95,7 +95,6 @@ int main(int argc, char** argv)
                     FatalError::inDirectory(existing.front())
                 );
             }
-            for (const auto& dir : existing) fs::remove_all(dir);
 
             const std::string timeName = chosenTime(caseDir, app.options());
             const TimeDirectory whole = TimeDirectory::read(caseDir/timeName);
@@ -111,6 +110,15 @@ int main(int argc, char** argv)
             {
                 throw FatalError("missing particle field 'type'", FatalError::inDirectory(caseDir/timeName));
             }
+            if (static_cast<size_t>(parts) > n)
+            {
+                throw FatalError
+                (
+                    "expected at most one subdomain per particle, found " + std::to_string(parts)
+                  + " subdomains for the " + std::to_string(n) + " particles of time " + timeName,
+                    dict.where("numberOfSubdomains")
+                );
+            }
             const std::vector<double> weight = weights.of(types->second, n);
             const Decomposition decomposition = Decomposition::build(*method, parts, x, weight, n, Communicator::world());
             std::vector<std::vector<size_t>> members(static_cast<size_t>(parts));
@@ -121,6 +129,8 @@ int main(int argc, char** argv)
                 members[owner].push_back(i);
                 loads[owner] += weight[i];
             }
+            // Only now that the new decomposition is made: a failure above keeps the old one.
+            for (const auto& dir : existing) fs::remove_all(dir);
             std::cout << "Decomposing time " << timeName << ": " << n << " particles into " << parts
                       << " subdomains by " << method->name() << "\n";
             for (int r = 0; r < parts; ++r)

@@ -10,6 +10,7 @@
 #include "io/Dictionary.H"
 #include "io/TimeDirectory.H"
 #include "io/TimeName.H"
+#include "parallel/Decomposition.H"
 #include "parallel/ProcessorDirectories.H"
 #include "timeControl/TimeControl.H"
 
@@ -22,6 +23,26 @@ namespace fs = std::filesystem;
 
 namespace
 {
+
+//- Error unless the decomposition stored with part (its uniform/decomposition,
+//- when it has one) has as many subdomains as there are processor directories.
+void checkSubdomains(const TimeDirectory& part, size_t processors, const fs::path& where)
+{
+    const auto cuts = part.uniform.find("decomposition");
+    if (cuts == part.uniform.end()) return;
+    const fs::path file = where/"uniform"/"decomposition";
+    const Decomposition decomposition = Decomposition::read(Dictionary::readString(cuts->second, file.string()));
+    if (static_cast<size_t>(decomposition.parts()) != processors)
+    {
+        throw FatalError
+        (
+            "the run was decomposed into " + std::to_string(decomposition.parts()) + " subdomains, but "
+          + std::to_string(processors) + " processor directories were found (processor0 to processor"
+          + std::to_string(processors - 1) + "); a missing one would lose its particles",
+            FatalError::inFile(file)
+        );
+    }
+}
 
 //- Append the fields of part to whole, checking that both have the same fields.
 void append(FieldData& whole, const FieldData& part, bool first, const fs::path& where)
@@ -111,6 +132,17 @@ int main(int argc, char** argv)
                         whole.time = part.time;
                         whole.timeIndex = part.timeIndex;
                         whole.state = part.state;
+                        checkSubdomains(part, roots.size(), roots[r]/name);
+                    }
+                    else if (part.time != whole.time || part.timeIndex != whole.timeIndex)
+                    {
+                        throw FatalError
+                        (
+                            "the processors disagree on the time: " + roots[r].filename().string() + " holds time "
+                          + timeName(part.time, 17) + " (step " + std::to_string(part.timeIndex) + "), processor0 "
+                          + timeName(whole.time, 17) + " (step " + std::to_string(whole.timeIndex) + ")",
+                            FatalError::inFile(roots[r]/name/"uniform"/"time")
+                        );
                     }
                     append(whole.fields, part.fields, r == 0, roots[r]/name);
                 }

@@ -14,7 +14,9 @@
 //                                   // the keys of references otherwise
 // Paths are relative to this case. A time picks the nearest written time of a
 // run (of the reference folder), with tau_c = sqrt(h0/|g|) of that run (of this
-// case) as surfaceSample has it; 'final' picks the latest. Each run must have
+// case) as surfaceSample has it; 'final' picks the latest. A time beyond the
+// last written one (by more than half the last write interval) is an error,
+// unless the run had come to rest by then. Each run must have
 // been sampled by surfaceSample. Writes postProcessing/rsmCompare/rsmTable.dat,
 // the heights at the reference stations in stations_<time>.dat and, unless
 // -noPlots, postProcessing/plots/rsm_<time>.png with its gnuplot script.
@@ -109,10 +111,29 @@ std::pair<scalar, std::string> pickTime(const fs::path& dir, const Column& colum
     {
         return times.back();
     }
+    const scalar wanted = column.tau*tauC;
+    // Beyond the last time by more than half the last write interval: the run
+    // did not get there, unless it came to rest first (its state then holds).
+    const scalar lastInterval = times.size() > 1 ? times.back().first - times[times.size() - 2].first : 0;
+    if (wanted > times.back().first + 0.5*lastInterval && !sameTime(wanted, times.back().first))
+    {
+        const fs::path state = dir/times.back().second/"uniform"/"time";
+        const bool atRest = fs::exists(state) && Dictionary::readFile(state).getOrDefault<double>("restSince", -1) >= 0;
+        if (!atRest)
+        {
+            throw FatalError
+            (
+                "time " + column.label + " tau_c (" + timeName(wanted) + " s) is beyond the last time, "
+              + times.back().second + " s (" + timeName(times.back().first/tauC) + " tau_c), and the run did"
+                " not come to rest: run it longer or leave that time out of 'times'",
+                "folder '" + dir.string() + "'"
+            );
+        }
+    }
     auto nearest = times.front();
     for (const auto& time : times)
     {
-        if (std::abs(time.first - column.tau*tauC) < std::abs(nearest.first - column.tau*tauC))
+        if (std::abs(time.first - wanted) < std::abs(nearest.first - wanted))
         {
             nearest = time;
         }

@@ -217,6 +217,17 @@ SectionParticles sectionOf(const TimeDirectory& time, const fs::path& dir, const
             "time directory '" + dir.string() + "'"
         );
     }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!position[i].allFinite())
+        {
+            throw FatalError
+            (
+                "field 'position' of particle " + std::to_string(i) + ": expected finite components",
+                "time directory '" + dir.string() + "'"
+            );
+        }
+    }
     SectionParticles out;
     std::vector<std::size_t> index;
     s.section.project(position, out.position, index);
@@ -238,12 +249,15 @@ fs::path heightMapFile(const fs::path& caseDir, const std::string& timeName)
     return caseDir/"postProcessing/surfaceSample"/timeName/"heightMap.dat";
 }
 
-//- Sample the surface of one time directory and write its surface.dat.
+//- Sample the surface of one time directory; its surface.dat (and, in 3D,
+//- heightMap.dat) join pending, as (file, text), to be written once every
+//- time has been sampled.
 SurfaceProfile sampleTime
 (
     const fs::path& caseDir,
     const std::string& timeName,
-    const Settings& s
+    const Settings& s,
+    std::vector<std::pair<fs::path, std::string>>& pending
 )
 {
     const fs::path dir = caseDir/timeName;
@@ -262,9 +276,7 @@ SurfaceProfile sampleTime
            << "end of the profile (the farthest particle) " << profile.front() << " m, back-wall height H = "
            << profile.backHeight() << " m\n"
            << s.section.station() << " (m)  h (m)";
-    const fs::path file = surfaceFile(caseDir, timeName);
-    fs::create_directories(file.parent_path());
-    AtomicDirectory::writeFileAtomic(file, profile.text(header.str()));
+    pending.emplace_back(surfaceFile(caseDir, timeName), profile.text(header.str()));
     if (dim == 3)
     {
         const HeightMap map = HeightMap::sample
@@ -280,7 +292,7 @@ SurfaceProfile sampleTime
                   << " m from (" << s.rawOrigin[0] << ", " << s.rawOrigin[1] << "), h above z = "
                   << s.rawOrigin[dim - 1] << " m; volume under it " << map.volume() << " m^3\n"
                   << "x (m)  y (m)  h (m)";
-        AtomicDirectory::writeFileAtomic(heightMapFile(caseDir, timeName), map.text(mapHeader.str()));
+        pending.emplace_back(heightMapFile(caseDir, timeName), map.text(mapHeader.str()));
     }
     return profile;
 }
@@ -571,11 +583,18 @@ int main(int argc, char** argv)
                     );
                 }
             }
+            // Every selected time is read before any file is written: a damaged time leaves no output.
+            std::vector<std::pair<fs::path, std::string>> pending;
             for (const auto& [t, name] : selected)
             {
-                const SurfaceProfile profile = sampleTime(caseDir, name, s);
+                const SurfaceProfile profile = sampleTime(caseDir, name, s, pending);
                 std::cout << "Time = " << name << "  (" << t/s.scales.tauC() << " tau_c)  L = "
                           << profile.frontAt(s.frontThickness) << " m  H = " << profile.backHeight() << " m\n";
+            }
+            for (const auto& [file, text] : pending)
+            {
+                fs::create_directories(file.parent_path());
+                AtomicDirectory::writeFileAtomic(file, text);
             }
 
             // Every time of the case sampled so far, this run or an earlier one.

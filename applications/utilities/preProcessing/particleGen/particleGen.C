@@ -25,6 +25,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -314,6 +315,21 @@ int main(int argc, char** argv)
             Vector tankMin, tankMax;
             readBox(dict.subDict("tank"), tankMin, tankMax);
             dict.subDict("tank").checkKeys({"min", "max"});
+            // The tank must hold a lattice: more than a spacing across, and sites an int can number.
+            const Vector extent = tankMax - tankMin;
+            double sites = 1;
+            for (int d = 0; d < dim; ++d) sites *= extent[d]/dx + 2*layers + 1;
+            if (!(dx < extent.minCoeff()) || sites > std::numeric_limits<int>::max())
+            {
+                throw FatalError
+                (
+                    "expected a spacing below the tank's smallest extent, " + std::to_string(extent.minCoeff())
+                  + " m, giving fewer than " + std::to_string(std::numeric_limits<int>::max())
+                  + " lattice sites; found " + dict.get<std::string>("spacing") + " ("
+                  + std::to_string(sites) + " sites)",
+                    dict.where("spacing")
+                );
+            }
 
             // Walls on the named faces; each face's particles join group 1 or the one wallGroups gives it.
             std::vector<std::string> walls{"left", "right", "bottom"};
@@ -474,6 +490,22 @@ int main(int argc, char** argv)
                 lo[0] = gx;
                 hi[0] = gx + gateLayers*dx;
                 hi[vertical] = top;
+                // The material ends half a spacing before the gate; closer than a quarter is inside it.
+                const ParticleSet& sofar = build.set();
+                for (size_t i = 0; i < sofar.nReal(); ++i)
+                {
+                    const Vector& x = sofar.position[i];
+                    if (sofar.type[i] == material && x[0] > gx - 0.25*dx && x[0] < hi[0] + 0.25*dx && x[vertical] < top)
+                    {
+                        throw FatalError
+                        (
+                            "the gate cuts the material: a material particle lies at x = " + std::to_string(x[0])
+                          + ", between x = " + std::to_string(gx) + " and the gate's last layer; put the gate"
+                            " where the material ends",
+                            gate.where("x")
+                        );
+                    }
+                }
                 forEachSite(lo, hi, dx, [&](const Vector& x, const std::array<int, dim>&)
                 {
                     build.add(x, Vector::Zero(), boundary, gateGroup, cellVolume);
