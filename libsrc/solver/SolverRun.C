@@ -339,7 +339,9 @@ int SolverRun::run()
     // fields written beside it; a time a run wrote is left as that run wrote it.
     if (vtk_ && vtk_->entries().empty()) write(case_.start.timeIndex == 0);
 
-    std::string reason = "end time reached";
+    std::string reason = control.finished(t_)
+      ? "nothing to run: the start time is already at or past the end of the run (controlDict, endTime)"
+      : "end time reached";
     while (!control.finished(t_))
     {
         const TimeStepLimits limits = system.limits();

@@ -36,13 +36,12 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
     if (control.startFromLatest()) return times.back().second;
     const std::string name = findTime(times, control.startTime());
     if (!name.empty()) return name;
-    std::string written;
-    for (const auto& time : times) written += " " + time.second;
     const Dictionary controlDict = readDict(caseDir, "system/controlDict");
     throw FatalError
     (
         "startFrom startTime, but no time directory for startTime " + controlDict.getOrDefault<std::string>("startTime", "0")
-      + "; the case's times are" + written,
+      + "; the case has " + std::to_string(times.size()) + (times.size() == 1 ? " time, " : " times, from ")
+      + times.front().second + (times.size() == 1 ? "" : " to " + times.back().second),
         controlDict.where("startTime")
     );
 }

@@ -133,6 +133,14 @@ def main():
               "startFrom startTime 0.015 (not written) is a fatal error naming the controlDict")
         check(times(missing) == before, "and it writes no time directory")
 
+        # A finished run run again: nothing to run, and nothing written.
+        before = snapshot(full)
+        out = run("granularSPHFoam", full)
+        added, removed, changed = snapshot_changes(before, snapshot(full))
+        check("nothing to run" in out and not (added or removed or changed),
+              "the finished run run again says there is nothing to run and writes nothing (added %s, changed %s)"
+              % (added, changed))
+
         # A restart leaves its start time as the run that wrote it left it, even
         # in a copy under another name, which starts a VTK series of its own.
         renamed = os.path.join(top, "renamed")
