@@ -1,6 +1,7 @@
 #include "io/TimeName.H"
 
 #include "core/FatalError.H"
+#include "io/Dictionary.H"
 
 #include <algorithm>
 #include <charconv>
@@ -74,6 +75,21 @@ std::vector<std::pair<scalar, std::string>> listTimes(const std::filesystem::pat
     }
     std::sort(times.begin(), times.end());
     return times;
+}
+
+bool reachedTime
+(
+    const std::filesystem::path& dir,
+    const std::vector<std::pair<scalar, std::string>>& times,
+    scalar t
+)
+{
+    if (times.empty()) return false;
+    const scalar last = times.back().first;
+    const scalar lastInterval = times.size() > 1 ? last - times[times.size() - 2].first : 0;
+    if (t <= last + 0.5*lastInterval || sameTime(t, last)) return true;
+    const std::filesystem::path state = dir/times.back().second/"uniform"/"time";
+    return std::filesystem::exists(state) && Dictionary::readFile(state).getOrDefault<double>("restSince", -1) >= 0;
 }
 
 bool namesTime(const std::string& name, scalar t)

@@ -20,6 +20,17 @@ bool isTimeName(const std::string& name);
 //- The time directories of caseDir as (time, name), sorted by time; hidden and non-numeric entries are skipped.
 std::vector<std::pair<scalar, std::string>> listTimes(const std::filesystem::path& caseDir);
 
+//- Whether the run whose written times (ascending) are times, the time
+//- directories of dir, got to time t: t is not beyond the last time by more
+//- than half the last write interval, or the last time's uniform/time
+//- records the run at rest (restSince), whose state then holds.
+bool reachedTime
+(
+    const std::filesystem::path& dir,
+    const std::vector<std::pair<scalar, std::string>>& times,
+    scalar t
+);
+
 //- True if name is time t written to as many significant digits as name shows.
 bool namesTime(const std::string& name, scalar t);
 

@@ -145,11 +145,11 @@ SurfaceProfile SurfaceProfile::readFile(const std::filesystem::path& file)
         scalar x = 0;
         scalar h = 0;
         std::string extra;
-        if (!(fields >> x >> h) || (fields >> extra) || !std::isfinite(x) || !std::isfinite(h))
+        if (!(fields >> x >> h) || (fields >> extra) || !std::isfinite(x) || !std::isfinite(h) || h < 0)
         {
             throw FatalError
             (
-                "expected two finite numbers 'x h', found '" + line + "'",
+                "expected two finite numbers 'x h', h a height of at least 0 above the bed, found '" + line + "'",
                 "file '" + file.string() + "', line " + std::to_string(lineNo)
             );
         }

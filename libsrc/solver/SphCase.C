@@ -5,8 +5,10 @@
 #include "io/TimeName.H"
 #include "parallel/Communicator.H"
 #include "parallel/ProcessorDirectories.H"
+#include "particles/ParticleType.H"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <tuple>
 
@@ -44,6 +46,38 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
       + times.front().second + (times.size() == 1 ? "" : " to " + times.back().second),
         controlDict.where("startTime")
     );
+}
+
+//- Error naming particleProperties' spacing unless the material particles'
+//- mean volume m/rho is that of a lattice cell of the spacing, within a
+//- factor 1.25 on the side (a box filled exactly stretches its lattice by at
+//- most half a spacing; compression changes rho by about 1 %).
+void checkSpacing(const ParticleSet& particles, scalar spacing, const Dictionary& particleProps)
+{
+    double volume = 0;
+    long count = 0;
+    for (size_t i = 0; i < particles.nReal(); ++i)
+    {
+        if (particles.type[i] != material) continue;
+        volume += particles.mass[i]/particles.density[i];
+        ++count;
+    }
+    // Over every rank of a decomposed run.
+    const Communicator& comm = Communicator::world();
+    volume = comm.sum(volume);
+    count = comm.sum(count);
+    if (count == 0) return;
+    const scalar side = std::pow(volume/count, 1.0/dim);
+    if (side > 1.25*spacing || side < spacing/1.25)
+    {
+        throw FatalError
+        (
+            "the particles are not of this spacing: their mean volume m/rho is that of a lattice of spacing "
+          + std::to_string(side) + " m, and the kernel would be sized by " + particleProps.get<std::string>("spacing")
+          + " m (particleGen writes both: run it again, with -overwrite, and remove the later times)",
+            particleProps.where("spacing")
+        );
+    }
 }
 
 } // namespace
@@ -209,6 +243,7 @@ SphCase SphCase::readAt
         );
     }
     ParticleSet particles = ParticleSet::fromFields(c.start.fields, "time directory '" + startDir.string() + "'");
+    checkSpacing(particles, spacing, particleProps);
 
     const std::filesystem::path boundaryFile = caseDir/"constant/boundaryProperties";
     const Dictionary boundaryDict = std::filesystem::exists(boundaryFile)

@@ -625,6 +625,11 @@ def defects():
                lambda c: (replace(c, SIDE, "thetaW  24.8;", "thetaW  24.8;\n    muW 0.4;"),
                           entry_line(c, SIDE, "muW"))[1],
                SIDE, "muW", ["exactly one of"]))
+    add(Defect("particleGenDict: the gate in a wall's group", G,
+               lambda c: replace(c, GEN, "x       0.053;", "x       0.053;\n    group   3;")
+               and append(c, GEN, "\nwallGroups\n{\n    left 3;\n}\n") and None, GEN, "gate/group", ["left wall"]))
+    add(Defect("particleProperties: a spacing not the particles'", S,
+               lambda c: set_value(c, PPROPS, "spacing", "0.004"), PPROPS, "spacing", ["not of this spacing"]))
     add(Defect("0/id: two particles with one id", S,
                lambda c: set_binary(c, "0/id", 5, "<i", binary_value(c, "0/id", 6, "<i")), "0", None,
                ["'id'", "two particles"]))
@@ -636,9 +641,9 @@ def defects():
                lambda c: replace(c, BOUND, "group   2;", "group   1;"), BOUND, "group", ["walls"]))
     add(Defect("boundaryProperties: a boundary whose group has no particle", S,
                lambda c: replace(c, BOUND, "group   2;", "group   5;"), BOUND, "group", ["no boundary particle"]))
-    add(Defect("boundaryProperties: domain excluding the walls (fails at time 0)", S,
+    add(Defect("boundaryProperties: domain excluding the walls", S,
                lambda c: append(c, BOUND, "\ndomain\n{\n    min (0 0);\n    max (1 1);\n}\n") and None,
-               None, None, ["left the domain", "particle"]))
+               BOUND, "domain/min", ["leaves out"]))
     # -- the side walls bounded by the material's friction ------------------ #
     add(Defect("sidewallProperties: limitByMaterialFriction not a switch", S,
                lambda c: (replace(c, SIDE, "thetaW  24.8;", "thetaW  24.8;\n    limitByMaterialFriction maybe;"),

@@ -19,6 +19,8 @@ for name, (spacing, l0, h0) in CASES.items():
     tau_c = (h0 / 9.81) ** 0.5
     set_entry(case, "system/particleGenDict", "spacing", str(spacing))
     set_entry(case, "system/controlDict", "endTime", "%.6f" % (1.5 * tau_c))
+    # Snapshots within the run (the tutorials' go to 1.7 tau_c).
+    set_entry(case, "system/surfaceSampleDict", "snapshotTimes", "(%.6f %.6f)" % (0.25 * tau_c, tau_c))
     run("particleGen", case)
     log = run("granularSPHFoam", case)
     check("End" in log, name + ": solver ends with End")
@@ -70,3 +72,24 @@ for name, (spacing, l0, h0) in CASES.items():
         out = run("rsmCompare", case)
         check(os.path.isfile(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")),
               "a3.2: rsmCompare wrote its table")
+        # surfaceSample refuses, before it writes anything: a bin width of no use, a snapshot
+        # the run did not reach, and resampling one time with settings the others lack.
+        sample_dict = os.path.join(case, "system", "surfaceSampleDict")
+        with open(sample_dict) as f:
+            settings = f.read()
+        for label, extra, args, words in (
+                ("binWidth 1e-12", "binWidth 1e-12;\n", (), ("'binWidth'", "1e-12")),
+                ("a snapshot after the run", "snapshotTimes (0.04 5);\n", (), ("'snapshotTimes'", "beyond")),
+                ("one time resampled in other bins", "binWidth %g;\n" % (2 * spacing), ("-time", written[-1]),
+                 ("other settings", "without -time"))):
+            with open(sample_dict, "w") as f:
+                f.write(settings.replace("snapshotTimes", "// snapshotTimes") if "snapshot" in label else settings)
+                f.write(extra)
+            before = snapshot(os.path.join(case, "postProcessing"))
+            out = run("surfaceSample", case, "-noPlots", *args, expect=1)
+            added, removed, changed = snapshot_changes(before, snapshot(os.path.join(case, "postProcessing")))
+            check(all(w in out for w in words) and not (added or removed or changed),
+                  "a3.2: surfaceSample with %s is refused (%s), and nothing is written (added %s, changed %s)"
+                  % (label, " ".join(words), added[:3], changed[:3]))
+        with open(sample_dict, "w") as f:
+            f.write(settings)

@@ -23,13 +23,19 @@
    angle and the spacing (plane strain at 0), leaves a folder already set
    up as it is (the sweep resumes), and refuses an unknown model or an
    angle outside [0, 90) naming what it takes, before it makes the
-   folder."""
+   folder;
+6. every tutorial's Allrun refuses an option it does not take, and
+   channel3D's a bad angle after a good one, before it runs or writes
+   anything, and prints its usage for -help; every Allclean refuses an
+   argument and removes nothing."""
 
+import glob
 import math
 import os
+import shutil
+import subprocess
 import sys
 import tempfile
-import shutil
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import ROOT, TUTORIALS, check, script  # noqa: E402
@@ -205,8 +211,56 @@ def wall_friction_run(top):
               % (args[0], args[1], out.strip()))
 
 
+def tree(folder):
+    """Every path below folder, with its size and modification time."""
+    out = {}
+    for root, dirs, files in os.walk(folder):
+        for name in dirs + files:
+            path = os.path.join(root, name)
+            info = os.lstat(path)
+            out[path] = (info.st_size, info.st_mtime_ns)
+    return out
+
+
+def shell(path, *args):
+    """Run a tutorial's bash script with args; return (exit code, output)."""
+    proc = subprocess.run(["bash", path] + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          env=dict(os.environ, GSPH_PROJECT_DIR=ROOT))
+    return proc.returncode, proc.stdout.decode(errors="replace")
+
+
+def allrun_options(top):
+    for allrun in sorted(glob.glob(os.path.join(TUTORIALS, "*", "Allrun")) + glob.glob(os.path.join(TUTORIALS, "*", "*", "Allrun*"))):
+        folder = os.path.dirname(allrun)
+        name = os.path.relpath(allrun, TUTORIALS)
+        copy = os.path.join(top, "scripts", os.path.relpath(folder, TUTORIALS))
+        if not os.path.isdir(copy):
+            shutil.copytree(folder, copy, symlinks=True)
+        os.makedirs(os.path.join(copy, "postProcessing"), exist_ok=True)
+        open(os.path.join(copy, "postProcessing", "kept"), "w").close()
+        script_copy = os.path.join(copy, os.path.basename(allrun))
+        before = tree(copy)
+        code, out = shell(script_copy, "-bogus")
+        check(code == 1 and "unknown option '-bogus'" in out and tree(copy) == before,
+              "%s -bogus: refused naming it, nothing run or written (%s)" % (name, out.strip()[-200:]))
+        code, out = shell(script_copy, "-help")
+        check(code == 0 and out.strip() and "unknown option" not in out and tree(copy) == before,
+              "%s -help: its usage, nothing run (%s)" % (name, out.strip().splitlines()[:1]))
+        clean = os.path.join(copy, "Allclean")
+        if os.path.exists(clean):
+            code, out = shell(clean, "--dry-run")
+            check(code == 1 and "takes no arguments" in out and tree(copy) == before,
+                  "%s --dry-run: refused, nothing removed" % os.path.relpath(os.path.join(folder, "Allclean"), TUTORIALS))
+    channel = os.path.join(top, "scripts", "granularDamBreak", "channel3D")
+    before = tree(channel)
+    code, out = shell(os.path.join(channel, "Allrun"), "-wallFrictions", "12", "abc")
+    check(code == 1 and "'abc'" in out and tree(channel) == before,
+          "channel3D/Allrun -wallFrictions 12 abc: refused before the 12 deg runs (%s)" % out.strip()[-200:])
+
+
 def main():
     top = tempfile.mkdtemp(prefix="gsph_setup_")
+    allrun_options(top)
     dictionary_module(top)
     sweep_run(top)
     column_run(top)

@@ -12,6 +12,8 @@ case = temporary_case("granularDamBreak/a3.2")
 set_entry(case, "system/particleGenDict", "spacing", "0.008")
 set_entry(case, "system/controlDict", "endTime", "0.05")
 set_entry(case, "system/controlDict", "writeInterval", "0.025")
+# The tutorial's snapshots at 0.04 s and beyond: only those the 0.05 s run reaches.
+set_entry(case, "system/surfaceSampleDict", "snapshotTimes", "(0.04)")
 run("particleGen", case)
 log = run("granularSPHFoam", case, threads=2)
 check("End" in log, "the solver ends with End")

@@ -3,6 +3,8 @@
 1. the applications in platform/bin run the 3D build for a 3D case (the
    banner says Dimension : 3; the field files record dimension 3), and a
    field file of the other dimension is a clear error naming file and line;
+   a cylinder may be cut by a tank face through its axis only: one beside
+   the tank or wider than it is refused naming its key;
 2. the 3D hydrostatic tank (tutorials/verification/hydrostaticTank3D) at rest
    after 1 s: the pressure at depth d is rho0 g d within 3 % (hydrostatics),
    the largest speed below 1 % of sqrt(g H), no particle leaves, the mass is
@@ -15,6 +17,7 @@
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 
@@ -53,6 +56,28 @@ def dispatch_and_mismatch():
         set_entry(case, CONTROL, "dimension", "4")
         out = run("granularSPHFoam", case, expect=1)
         check("dimension" in out and "controlDict" in out, "dimension 4 is refused, naming the key and file")
+
+
+def cylinders_in_the_tank():
+    """A cylinder may be cut by a tank face through its axis (the axisymmetric
+    tutorial's quarter column), by no other: one beside the tank, or wider than
+    it, is refused naming its key, and particleGen writes nothing."""
+    with case_folder("granularDamBreak/axisymmetricColumn", "cylinders") as case:
+        dict_file = os.path.join(case, "system", "particleGenDict")
+        set_entry(case, "system/particleGenDict", "spacing", "0.008")
+        run("particleGen", case)
+        check(os.path.isdir(os.path.join(case, "0")), "the quarter column about the tank's corner is made")
+        shutil.rmtree(os.path.join(case, "0"))
+        with open(dict_file) as f:
+            text = f.read()
+        for label, old, new in (("beside the tank", "centre  (0 0 0);", "centre  (1 1 0);"),
+                                ("wider than the tank", "radius  0.03;", "radius  5;")):
+            with open(dict_file, "w") as f:
+                f.write(text.replace(old, new))
+            out = run("particleGen", case, expect=1)
+            check("not inside the tank" in out and "'blocks/column/centre'" in out
+                  and not os.path.exists(os.path.join(case, "0")),
+                  "a cylinder %s is refused naming its key, and nothing is written" % label)
 
 
 def hydrostatic():
@@ -132,5 +157,6 @@ def determinism_and_restart():
 
 
 dispatch_and_mismatch()
+cylinders_in_the_tank()
 hydrostatic()
 determinism_and_restart()

@@ -254,6 +254,8 @@ TEST(SurfaceProfile, FileErrorsNameTheFileAndLine)
     EXPECT_NE(std::string::npos, message(dir.path/"word.dat").find("line 2"));
     writeText(dir.path/"back.dat", "0 1\n0.2 1\n0.1 1\n");
     EXPECT_NE(std::string::npos, message(dir.path/"back.dat").find("line 3"));
+    writeText(dir.path/"below.dat", "0 1\n0.1 -0.5\n");
+    EXPECT_NE(std::string::npos, message(dir.path/"below.dat").find("line 2"));
     writeText(dir.path/"empty.dat", "# nothing\n");
     EXPECT_NE(std::string::npos, message(dir.path/"empty.dat").find("none"));
 }

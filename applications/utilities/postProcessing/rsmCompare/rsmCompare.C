@@ -31,6 +31,7 @@
 #include "postProcessing/SurfaceError.H"
 #include "postProcessing/SurfaceProfile.H"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -112,23 +113,15 @@ std::pair<scalar, std::string> pickTime(const fs::path& dir, const Column& colum
         return times.back();
     }
     const scalar wanted = column.tau*tauC;
-    // Beyond the last time by more than half the last write interval: the run
-    // did not get there, unless it came to rest first (its state then holds).
-    const scalar lastInterval = times.size() > 1 ? times.back().first - times[times.size() - 2].first : 0;
-    if (wanted > times.back().first + 0.5*lastInterval && !sameTime(wanted, times.back().first))
+    if (!reachedTime(dir, times, wanted))
     {
-        const fs::path state = dir/times.back().second/"uniform"/"time";
-        const bool atRest = fs::exists(state) && Dictionary::readFile(state).getOrDefault<double>("restSince", -1) >= 0;
-        if (!atRest)
-        {
-            throw FatalError
-            (
-                "time " + column.label + " tau_c (" + timeName(wanted) + " s) is beyond the last time, "
-              + times.back().second + " s (" + timeName(times.back().first/tauC) + " tau_c), and the run did"
-                " not come to rest: run it longer or leave that time out of 'times'",
-                "folder '" + dir.string() + "'"
-            );
-        }
+        throw FatalError
+        (
+            "time " + column.label + " tau_c (" + timeName(wanted) + " s) is beyond the last time, "
+          + times.back().second + " s (" + timeName(times.back().first/tauC) + " tau_c), and the run did"
+            " not come to rest: run it longer or leave that time out of 'times'",
+            "folder '" + dir.string() + "'"
+        );
     }
     auto nearest = times.front();
     for (const auto& time : times)
@@ -265,6 +258,19 @@ int main(int argc, char** argv)
                 for (const Column& column : columns)
                 {
                     references.push_back(sampledSurface(refDir, pickTime(refDir, column, tauC)));
+                }
+            }
+            // Eq. 24 divides by the reference's heights: a reference without any is no reference.
+            for (const Surface& reference : references)
+            {
+                const auto& h = reference.profile.heights();
+                if (std::none_of(h.begin(), h.end(), [](scalar value) { return value > 0; }))
+                {
+                    throw FatalError
+                    (
+                        "the reference surface is zero at every station: the RSM (eq. 24) is undefined",
+                        "file '" + reference.file.string() + "'"
+                    );
                 }
             }
 

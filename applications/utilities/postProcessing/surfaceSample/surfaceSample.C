@@ -54,6 +54,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -101,6 +102,8 @@ struct Settings
     std::vector<scalar> plotTimes;
     //- Times of the particle snapshots in s.
     std::vector<scalar> snapshotTimes;
+    //- The file these settings were read from (system/surfaceSampleDict; it may be absent).
+    fs::path dictFile;
 };
 
 //- Read system/surfaceSampleDict (optional) over the defaults of constant/.
@@ -116,16 +119,21 @@ Settings readSettings(const fs::path& caseDir)
 
     const Vector origin = dict.getOrDefault<Vector>("origin", Vector::Zero());
     Settings s(CollapseScales::read(caseDir), SurfaceSection(dict, origin), origin);
+    s.dictFile = dictFile;
     s.spacing = particles.getBounded<double>("spacing", 1e-12, big);
-    s.binWidth = dict.getOrDefaultBounded<double>("binWidth", s.spacing, 1e-12, big);
+    // Bins from a tenth of a spacing (a few particles' tops each) to ten spacings.
+    s.binWidth = dict.getOrDefaultBounded<double>("binWidth", s.spacing, 0.1*s.spacing, 10*s.spacing);
     s.frontThickness = dict.getOrDefaultBounded<double>("frontThickness", 0.0, 0.0, big);
     s.plotTimes = dict.getOrDefault<std::vector<double>>("plotTimes", {1, 2, 3});
     s.snapshotTimes = dict.getOrDefault<std::vector<double>>("snapshotTimes", {});
-    for (const scalar t : s.snapshotTimes)
+    for (const auto& [key, values] : {std::make_pair("plotTimes", s.plotTimes), std::make_pair("snapshotTimes", s.snapshotTimes)})
     {
-        if (!(t >= 0) || !std::isfinite(t))
+        for (const scalar t : values)
         {
-            throw FatalError("expected times of at least 0 s, found " + timeName(t), dict.where("snapshotTimes"));
+            if (!(t >= 0) || !std::isfinite(t))
+            {
+                throw FatalError("expected times of at least 0, found " + timeName(t), dict.where(key));
+            }
         }
     }
     return s;
@@ -239,6 +247,15 @@ SectionParticles sectionOf(const TimeDirectory& time, const fs::path& dir, const
             out.isStatic.push_back((*isStatic)[i]);
             out.speed.push_back((*speed)[i]);
         }
+    }
+    if (std::find(out.type.begin(), out.type.end(), static_cast<int>(material)) == out.type.end())
+    {
+        throw FatalError
+        (
+            "the section (" + sectionText(s) + ") holds no material particle at time " + dir.filename().string()
+          + ": expected its origin (and halfWidth) on the material",
+            FatalError::inFile(s.dictFile)
+        );
     }
     return out;
 }
@@ -591,6 +608,45 @@ int main(int argc, char** argv)
                 std::cout << "Time = " << name << "  (" << t/s.scales.tauC() << " tau_c)  L = "
                           << profile.frontAt(s.frontThickness) << " m  H = " << profile.backHeight() << " m\n";
             }
+            // The snapshots' times (each written time once) and their fields, checked before anything is written.
+            std::vector<std::pair<std::string, scalar>> snapshots;
+            for (const scalar t : s.snapshotTimes)
+            {
+                if (!reachedTime(caseDir, times, t))
+                {
+                    throw FatalError
+                    (
+                        "snapshot time " + timeName(t) + " s is beyond the last time, " + times.back().second
+                      + " s, and the run did not come to rest: run it longer or leave that time out",
+                        FatalError::inFile(s.dictFile) + ", key 'snapshotTimes'"
+                    );
+                }
+                const std::string nearest = nearestTime(times, t).second;
+                const bool known = std::any_of(snapshots.begin(), snapshots.end(),
+                                               [&](const auto& snap) { return snap.first == nearest; });
+                if (known) continue;
+                sectionOf(TimeDirectory::read(caseDir/nearest), caseDir/nearest, s, true);
+                snapshots.emplace_back(nearest, t);
+            }
+            // front.dat gathers every sampled time: those not sampled now must have these settings.
+            for (const auto& [t, name] : times)
+            {
+                const bool now = std::any_of(selected.begin(), selected.end(), [&](const auto& e) { return e.second == name; });
+                if (now || !fs::exists(surfaceFile(caseDir, name))) continue;
+                std::ifstream earlier(surfaceFile(caseDir, name));
+                std::string title, settings;
+                std::getline(earlier, title);
+                std::getline(earlier, settings);
+                if (settings != "# " + sectionText(s))
+                {
+                    throw FatalError
+                    (
+                        "time " + name + " was sampled with other settings (" + settings + "), not these ("
+                      + sectionText(s) + "): sample every time again (surfaceSample without -time)",
+                        FatalError::inFile(surfaceFile(caseDir, name))
+                    );
+                }
+            }
             for (const auto& [file, text] : pending)
             {
                 fs::create_directories(file.parent_path());
@@ -643,17 +699,10 @@ int main(int argc, char** argv)
                 gnuplot.emplace(caseDir/"postProcessing/plots");
             }
 
-            // The nearest written time to each snapshot time, each once.
-            std::vector<std::string> snapshots;
-            for (const scalar t : s.snapshotTimes)
+            for (const auto& [name, requested] : snapshots)
             {
-                const auto nearest = nearestTime(times, t);
-                if (std::find(snapshots.begin(), snapshots.end(), nearest.second) == snapshots.end())
-                {
-                    std::cout << "\n";
-                    snapshot(caseDir, nearest.second, t, s, gnuplot);
-                    snapshots.push_back(nearest.second);
-                }
+                std::cout << "\n";
+                snapshot(caseDir, name, requested, s, gnuplot);
             }
 
             if (gnuplot)

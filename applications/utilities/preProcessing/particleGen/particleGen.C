@@ -371,11 +371,25 @@ int main(int argc, char** argv)
                 if (!((block.min.array() >= tankMin.array() - 1e-12).all()
                    && (block.max.array() <= tankMax.array() + 1e-12).all()))
                 {
-                    // A cylinder may be cut by the tank's faces (a quarter column between two symmetry planes).
-                    if (!block.cylinder || block.centre[vertical] < tankMin[vertical] - 1e-12
-                        || block.max[vertical] > tankMax[vertical] + 1e-12)
+                    // A cylinder may be cut by a tank face through its axis (a quarter column
+                    // between two symmetry planes), by no other.
+                    bool cutThroughAxis = block.cylinder && block.centre[vertical] >= tankMin[vertical] - 1e-12
+                        && block.max[vertical] <= tankMax[vertical] + 1e-12;
+                    for (int d = 0; d < dim && cutThroughAxis; ++d)
                     {
-                        throw FatalError("block '" + name + "' is not inside the tank", b.where(block.cylinder ? "centre" : "max"));
+                        if (d == vertical) continue;
+                        const scalar c = block.centre[d], tol = 1e-9*block.radius;
+                        const bool onMin = std::abs(c - tankMin[d]) <= tol, onMax = std::abs(c - tankMax[d]) <= tol;
+                        cutThroughAxis = (onMin || block.min[d] >= tankMin[d] - tol) && (onMax || block.max[d] <= tankMax[d] + tol);
+                    }
+                    if (!cutThroughAxis)
+                    {
+                        throw FatalError
+                        (
+                            "block '" + name + "' is not inside the tank"
+                          + std::string(block.cylinder ? " (a cylinder may be cut only by a tank face through its axis)" : ""),
+                            b.where(block.cylinder ? "centre" : "max")
+                        );
                     }
                     block.min = block.min.cwiseMax(tankMin);
                     block.max = block.max.cwiseMin(tankMax);
@@ -478,6 +492,14 @@ int main(int argc, char** argv)
                 const int gateLayers = gate.getOrDefaultBounded<int>("layers", layers, 1, 20);
                 const scalar top = gate.getOrDefaultBounded<double>("top", tankMax[vertical], tankMin[vertical] + dx, 1e6);
                 gateGroup = gate.getOrDefaultBounded<int>("group", 2, 2, 1000000);
+                for (const auto& [face, group] : wallGroup)
+                {
+                    if (group == gateGroup)
+                    {
+                        throw FatalError("the gate's group " + std::to_string(gateGroup) + " is the group of the "
+                                         + face + " wall; give the gate a group of its own", gate.where(gate.found("group") ? "group" : "x"));
+                    }
+                }
                 for (const auto& o : openings)
                 {
                     if (o.plugGroup == gateGroup)
@@ -513,6 +535,10 @@ int main(int argc, char** argv)
             }
 
             ParticleSet& p = build.set();
+            if (p.nMaterial() == 0)
+            {
+                throw FatalError("no material particle: no lattice site of the spacing lies in the blocks", dict.where("blocks"));
+            }
             for (size_t i = 0; i < p.nReal(); ++i)
             {
                 const scalar margin = p.type[i] == boundary ? (layers + 1)*dx : 0;
