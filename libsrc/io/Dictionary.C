@@ -14,12 +14,6 @@
 namespace gsph
 {
 
-using dictionaryText::canonicalName;
-using dictionaryText::joinPath;
-using dictionaryText::joinWords;
-using dictionaryText::location;
-using dictionaryText::readText;
-
 namespace fs = std::filesystem;
 
 namespace
@@ -150,12 +144,12 @@ Dictionary::Dictionary(const std::string& file, int line, const std::string& pat
 Dictionary Dictionary::readFile(const std::filesystem::path& file)
 {
     std::string text;
-    if (!readText(file, text))
+    if (!dictionaryText::readText(file, text))
     {
         throw FatalError
         (
             "cannot open dictionary: expected a readable file, found none",
-            location(file.string(), 0, "")
+            dictionaryText::location(file.string(), 0, "")
         );
     }
     return readString(text, file.string());
@@ -173,7 +167,7 @@ Dictionary Dictionary::readString(const std::string& text, const std::string& fi
     std::error_code ec;
     if (fs::is_regular_file(fileName, ec))
     {
-        includeStack.push_back(canonicalName(fileName));
+        includeStack.push_back(dictionaryText::canonicalName(fileName));
     }
     Dictionary dict(fileName, 0, "");
     Parser(text, fileName, includeStack, true).parseBody(dict, true, false);
@@ -182,7 +176,7 @@ Dictionary Dictionary::readString(const std::string& text, const std::string& fi
         throw FatalError
         (
             "empty dictionary: expected at least one entry, found none",
-            location(fileName, 0, "")
+            dictionaryText::location(fileName, 0, "")
         );
     }
     return dict;
@@ -212,7 +206,7 @@ int Dictionary::lineOf(const std::string& key) const
 std::string Dictionary::whereAt(const std::string& key, int line) const
 {
     const Entry* entry = findEntry(key);
-    return location(entry ? entry->file : fileName_, line, joinPath(path_, key));
+    return dictionaryText::location(entry ? entry->file : fileName_, line, dictionaryText::joinPath(path_, key));
 }
 
 
@@ -286,7 +280,7 @@ const Dictionary& Dictionary::header() const
         throw FatalError
         (
             "missing FoamFile header: expected 'FoamFile { ... }', found none",
-            location(fileName_, 0, "")
+            dictionaryText::location(fileName_, 0, "")
         );
     }
     return *header_;
@@ -572,7 +566,7 @@ std::string Dictionary::getChoice
     {
         throw FatalError
         (
-            "unknown " + key + " '" + value + "'; valid choices are: " + joinWords(valid),
+            "unknown " + key + " '" + value + "'; valid choices are: " + dictionaryText::joinWords(valid),
             where(key)
         );
     }
@@ -605,7 +599,7 @@ void Dictionary::checkKeys(const std::vector<std::string>& allowed) const
         {
             reason += " did you mean '" + suggestion + "'?";
         }
-        throw FatalError(reason + " valid keys are: " + joinWords(allowed), where(entry.key));
+        throw FatalError(reason + " valid keys are: " + dictionaryText::joinWords(allowed), where(entry.key));
     }
 }
 

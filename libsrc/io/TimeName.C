@@ -105,7 +105,8 @@ bool namesTime(const std::string& name, scalar t)
         if (!leading) ++digits;
     }
     if (digits == 0) return t == 0;
-    return std::isfinite(t) && timeName(t, digits) == name;
+    // Both rounded to those digits: "0.10" names 0.1 as "0.1" does.
+    return std::isfinite(t) && timeName(t, digits) == timeName(std::stod(name), digits);
 }
 
 bool sameTime(scalar a, scalar b)

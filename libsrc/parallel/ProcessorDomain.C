@@ -34,11 +34,11 @@ ProcessorDomain::ProcessorDomain(const Dictionary& dict, Decomposition decomposi
 double ProcessorDomain::readMaxImbalance(const Dictionary& dict)
 {
     const double value = dict.getOrDefaultBounded<double>("maxImbalance", 1.2, 0.0, 1e6);
-    if (value > 0 && value < 1)
+    if (value > 0 && value <= 1)
     {
         throw FatalError
         (
-            "expected 0 (never rebalance) or a ratio of at least 1 (the fullest rank's load over the mean), found "
+            "expected 0 (never rebalance) or a ratio above 1 (the fullest rank's load over the mean), found "
           + dict.get<std::string>("maxImbalance"),
             dict.where("maxImbalance")
         );

@@ -43,7 +43,7 @@ public:
     //- Particles sent to other ranks so far.
     long migrated() const { return migrated_; }
 
-    //- The key maxImbalance of decomposeParDict (default 1.2): 0, or at least 1.
+    //- The key maxImbalance of decomposeParDict (default 1.2): 0, or above 1.
     static double readMaxImbalance(const Dictionary& decomposeParDict);
 
     //- Imbalance (largest over the mean) of the per-rank loads.

@@ -38,8 +38,7 @@ scalar FrictionLaw::readCoefficient
             "give exactly one of '" + valueKey + "' (a coefficient) or '" + angleKey
           + "' (an angle in degrees)",
             // Both given: where the second is; neither: the block that needs one.
-            value ? dict.where(dict.lineOf(valueKey) > dict.lineOf(angleKey) ? valueKey : angleKey)
-                  : dict.where(valueKey + "'/'" + angleKey)
+            dict.where(value && dict.lineOf(angleKey) > dict.lineOf(valueKey) ? angleKey : valueKey)
         );
     }
     if (value) return dict.getBounded<double>(valueKey, 0.0, 10.0);

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <tuple>
 
 namespace gsph
 {
@@ -77,6 +76,83 @@ void checkSpacing(const ParticleSet& particles, scalar spacing, const Dictionary
           + " m (particleGen writes both: run it again, with -overwrite, and remove the later times)",
             particleProps.where("spacing")
         );
+    }
+}
+
+//- Run check on every rank together: if it fails on any, every rank throws
+//- that error, so no rank is left waiting in a collective call.
+template<class Check>
+void onEveryRank(const Check& check)
+{
+    std::string reason;
+    std::string where;
+    try
+    {
+        check();
+    }
+    catch (const FatalError& e)
+    {
+        reason = e.reason();
+        where = e.where();
+    }
+    Communicator::world().throwIfAnyFailed(reason, where);
+}
+
+//- The carried fields of one model: its name and the fields' names.
+struct CarriedFields
+{
+    //- The model, as the messages name it.
+    std::string model;
+    //- The names of the fields it carries.
+    std::vector<std::string> names;
+};
+
+//- A run writes each model's fields together: error naming the directory if
+//- a time written after step 0 holds some of one model's fields without the
+//- others (the stress treatment's fields with the time scheme's history of
+//- them; the scheme's own fields). A model's fields all absent (a model
+//- changed for the resumed run) start afresh, with a note; initial conditions
+//- (step 0) may give any of them (an initial stress), the rest start afresh.
+void checkCarriedFields
+(
+    const std::vector<std::string>& all,
+    const std::vector<std::string>& schemeOwn,
+    const std::vector<std::string>& missing,
+    long startIndex,
+    const std::filesystem::path& startDir
+)
+{
+    CarriedFields treatment{"stress treatment", {}};
+    CarriedFields scheme{"time scheme", {}};
+    for (const auto& name : all)
+    {
+        const bool own = std::find(schemeOwn.begin(), schemeOwn.end(), name) != schemeOwn.end();
+        (own ? scheme : treatment).names.push_back(name);
+    }
+    for (const CarriedFields& fields : {treatment, scheme})
+    {
+        std::vector<std::string> absent;
+        for (const auto& name : fields.names)
+        {
+            if (std::find(missing.begin(), missing.end(), name) != missing.end()) absent.push_back(name);
+        }
+        if (!absent.empty() && absent.size() < fields.names.size() && startIndex > 0)
+        {
+            throw FatalError
+            (
+                "missing carried field '" + absent.front() + "': the start time holds "
+              + std::to_string(fields.names.size() - absent.size()) + " of the " + std::to_string(fields.names.size())
+              + " fields of the " + fields.model + ", which a run writes together; resumed from here, the run would"
+                " not follow the one that wrote it",
+                FatalError::inDirectory(startDir)
+            );
+        }
+        if (!absent.empty() && startIndex > 0)
+        {
+            std::cout << "Note: the start time holds none of the fields of the " << fields.model << " ("
+                      << absent.front() << " ...); they start afresh, so the run does not follow the one that"
+                      << " wrote it bit for bit\n\n";
+        }
     }
 }
 
@@ -234,14 +310,17 @@ SphCase SphCase::readAt
     const std::filesystem::path startDir = timeRoot/c.startName;
     c.start = start ? std::move(*start) : TimeDirectory::read(startDir);
     // Written with every time but the initial one, which particleGen may leave without it.
-    if (c.start.time != 0 && !std::filesystem::exists(startDir/"uniform"/"time"))
+    onEveryRank([&]
     {
-        throw FatalError
-        (
-            "missing: the run state of the start time (its time, step and the time scheme's state)",
-            FatalError::inFile(startDir/"uniform"/"time")
-        );
-    }
+        if (c.start.time != 0 && !std::filesystem::exists(startDir/"uniform"/"time"))
+        {
+            throw FatalError
+            (
+                "missing: the run state of the start time (its time, step and the time scheme's state)",
+                FatalError::inFile(startDir/"uniform"/"time")
+            );
+        }
+    });
     ParticleSet particles = ParticleSet::fromFields(c.start.fields, "time directory '" + startDir.string() + "'");
     checkSpacing(particles, spacing, particleProps);
 
@@ -280,58 +359,31 @@ SphCase SphCase::readAt
     // Carried model state (e.g. the stress of stressRelaxation, the time
     // scheme's history) from the start time.
     ParticleSet& p = c.system->particles();
-    // The stress treatment's fields come first, then those the time scheme adds.
-    const size_t treatmentFields = p.extraNames.size();
     c.integrator->initialise(p);
-    std::vector<size_t> missing;
-    for (size_t k = 0; k < p.extraNames.size(); ++k)
+    std::vector<std::string> missing;
+    onEveryRank([&]
     {
-        const auto found = c.start.fields.scalars.find(p.extraNames[k]);
-        if (found == c.start.fields.scalars.end())
+        for (size_t k = 0; k < p.extraNames.size(); ++k)
         {
-            missing.push_back(k);
-            continue;
+            const auto found = c.start.fields.scalars.find(p.extraNames[k]);
+            if (found == c.start.fields.scalars.end())
+            {
+                missing.push_back(p.extraNames[k]);
+                continue;
+            }
+            if (found->second.size() != p.nReal())
+            {
+                throw FatalError
+                (
+                    "field '" + p.extraNames[k] + "' has " + std::to_string(found->second.size())
+                  + " values for " + std::to_string(p.nReal()) + " particles",
+                    "time directory '" + startDir.string() + "'"
+                );
+            }
+            p.extra[k] = found->second;
         }
-        if (found->second.size() != p.nReal())
-        {
-            throw FatalError
-            (
-                "field '" + p.extraNames[k] + "' has " + std::to_string(found->second.size())
-              + " values for " + std::to_string(p.nReal()) + " particles",
-                "time directory '" + startDir.string() + "'"
-            );
-        }
-        p.extra[k] = found->second;
-    }
-    // A run writes each model's fields together: some of one model's without
-    // the others is a damaged time. A model's fields all absent (initial
-    // conditions, or a model changed for the resumed run) start afresh.
-    for (const auto& group : {std::tuple<size_t, size_t, std::string>{0, treatmentFields, "stress treatment"},
-                              {treatmentFields, p.extraNames.size(), "time scheme"}})
-    {
-        const size_t begin = std::get<0>(group);
-        const size_t end = std::get<1>(group);
-        const std::string& model = std::get<2>(group);
-        const auto absent = static_cast<size_t>(std::count_if(missing.begin(), missing.end(),
-                                                              [&](size_t k) { return k >= begin && k < end; }));
-        const auto first = std::find_if(missing.begin(), missing.end(), [&](size_t k) { return k >= begin && k < end; });
-        if (absent > 0 && absent < end - begin)
-        {
-            throw FatalError
-            (
-                "missing carried field '" + p.extraNames[*first] + "': the start time holds " + std::to_string(end - begin - absent)
-              + " of the " + std::to_string(end - begin) + " fields the " + model + " carries, which a run writes together;"
-                " resumed from here, the run would not follow the one that wrote it",
-                FatalError::inDirectory(startDir)
-            );
-        }
-        if (absent > 0 && c.start.timeIndex > 0)
-        {
-            std::cout << "Note: the start time holds none of the fields the " << model << " carries ("
-                      << p.extraNames[*first] << " ...); they start afresh, so the run does not follow the one that"
-                      << " wrote it bit for bit\n\n";
-        }
-    }
+        checkCarriedFields(p.extraNames, c.integrator->ownFields(), missing, c.start.timeIndex, startDir);
+    });
     c.integrator->restore(c.start.state, missing.empty());
     if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
     c.system->boundaries().outlets().restore(c.start.state);

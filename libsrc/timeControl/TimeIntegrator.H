@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace gsph
 {
@@ -43,6 +44,10 @@ public:
     //- Register any history the scheme carries between steps as extra particle
     //- fields; called once the system has registered the treatment's fields.
     virtual void initialise(ParticleSet& particles) {}
+
+    //- The extra fields initialise registers of the scheme's own (not the
+    //- history it keeps of the treatment's fields, which goes with them).
+    virtual std::vector<std::string> ownFields() const { return {}; }
 
     //- Advance from t by dt; the system's rates must be those at t (after prepare and computeRates).
     virtual void step(SphSystem& system, scalar t, scalar dt) = 0;

@@ -42,6 +42,9 @@ public:
     //- treatment's state, registered when the system was built) leap too.
     void initialise(ParticleSet& particles) override;
 
+    //- Level n-1 of velocity and density (historyNames).
+    std::vector<std::string> ownFields() const override { return historyNames(); }
+
     //- Advance from t by dt; the system's rates must be those at t.
     void step(SphSystem& system, scalar t, scalar dt) override;
 

@@ -155,6 +155,17 @@ def main():
         same_time_directory(os.path.join(full, T), os.path.join(renamed, T),
                             "final time %s of the renamed copy resumed from %s" % (T, HALF))
 
+        # A model changed for the resumed run: its fields, all absent, start afresh, with a note.
+        changed_model = copy_case(base, top, "changedModel")
+        set_entry(changed_model, "constant/rheologyProperties", "stressTreatment", "viscosityCap")
+        set_entry(changed_model, CONTROL, "endTime", HALF)
+        run("granularSPHFoam", changed_model)
+        set_entry(changed_model, "constant/rheologyProperties", "stressTreatment", "elastoPlastic")
+        set_entry(changed_model, CONTROL, "endTime", T)
+        out = run("granularSPHFoam", changed_model)
+        check("none of the fields of the stress treatment" in out and times(changed_model)[-1] == T,
+              "viscosityCap resumed as elastoPlastic: the stress starts afresh with a note, and the run ends at %s" % T)
+
         # A damaged start time: a fatal error naming what is wrong, and nothing written.
         for label, damage, words in (
                 ("another time's state", lambda d: replace_in(os.path.join(d, "uniform", "time"), "value       0.02;",

@@ -38,7 +38,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import ROOT, TUTORIALS, check, script  # noqa: E402
+from gsphcase import ROOT, TUTORIALS, check, script, snapshot  # noqa: E402
 
 sys.path.insert(0, os.path.join(ROOT, "bin"))
 import gsphDictionary  # noqa: E402
@@ -211,17 +211,6 @@ def wall_friction_run(top):
               % (args[0], args[1], out.strip()))
 
 
-def tree(folder):
-    """Every path below folder, with its size and modification time."""
-    out = {}
-    for root, dirs, files in os.walk(folder):
-        for name in dirs + files:
-            path = os.path.join(root, name)
-            info = os.lstat(path)
-            out[path] = (info.st_size, info.st_mtime_ns)
-    return out
-
-
 def shell(path, *args):
     """Run a tutorial's bash script with args; return (exit code, output)."""
     proc = subprocess.run(["bash", path] + list(args), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -239,22 +228,26 @@ def allrun_options(top):
         os.makedirs(os.path.join(copy, "postProcessing"), exist_ok=True)
         open(os.path.join(copy, "postProcessing", "kept"), "w").close()
         script_copy = os.path.join(copy, os.path.basename(allrun))
-        before = tree(copy)
+        before = snapshot(copy)
         code, out = shell(script_copy, "-bogus")
-        check(code == 1 and "unknown option '-bogus'" in out and tree(copy) == before,
+        check(code == 1 and "unknown option '-bogus'" in out and snapshot(copy) == before,
               "%s -bogus: refused naming it, nothing run or written (%s)" % (name, out.strip()[-200:]))
         code, out = shell(script_copy, "-help")
-        check(code == 0 and out.strip() and "unknown option" not in out and tree(copy) == before,
+        check(code == 0 and out.strip() and "unknown option" not in out and snapshot(copy) == before,
               "%s -help: its usage, nothing run (%s)" % (name, out.strip().splitlines()[:1]))
         clean = os.path.join(copy, "Allclean")
         if os.path.exists(clean):
             code, out = shell(clean, "--dry-run")
-            check(code == 1 and "takes no arguments" in out and tree(copy) == before,
+            check(code == 1 and "takes no arguments" in out and snapshot(copy) == before,
                   "%s --dry-run: refused, nothing removed" % os.path.relpath(os.path.join(folder, "Allclean"), TUTORIALS))
+    # The top-level Allrun checks its option before it builds or cleans anything.
+    code, out = shell(os.path.join(ROOT, "Allrun"), "-bogus")
+    check(code == 1 and "unknown option '-bogus'" in out and "Allwmake" not in out and "Building" not in out,
+          "Allrun -bogus: refused before building (%s)" % out.strip()[-200:])
     channel = os.path.join(top, "scripts", "granularDamBreak", "channel3D")
-    before = tree(channel)
+    before = snapshot(channel)
     code, out = shell(os.path.join(channel, "Allrun"), "-wallFrictions", "12", "abc")
-    check(code == 1 and "'abc'" in out and tree(channel) == before,
+    check(code == 1 and "'abc'" in out and snapshot(channel) == before,
           "channel3D/Allrun -wallFrictions 12 abc: refused before the 12 deg runs (%s)" % out.strip()[-200:])
 
 

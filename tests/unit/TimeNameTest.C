@@ -99,6 +99,10 @@ TEST(TimeName, NamesTimeAtTheDigitsTheNameShows)
     // A value that does not round to the name at its digits is another time's
     // (0.011 does round to "0.01" at one digit, and so may have written it).
     EXPECT_TRUE(namesTime("0.01", 0.011));
+    // Names written by hand with trailing zeros name the same times.
+    EXPECT_TRUE(namesTime("0.10", 0.1));
+    EXPECT_TRUE(namesTime("1.0", 1.0));
+    EXPECT_FALSE(namesTime("0.10", 0.12));
     EXPECT_FALSE(namesTime("0.01", 0.5));
     EXPECT_FALSE(namesTime("0.01", 0.016));
     EXPECT_FALSE(namesTime("0.0125", 0.0126));

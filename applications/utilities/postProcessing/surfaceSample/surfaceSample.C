@@ -284,6 +284,16 @@ SurfaceProfile sampleTime
     (
         particles.position, particles.type, s.spacing, s.origin, s.binWidth
     );
+    const auto& heights = profile.heights();
+    if (std::any_of(heights.begin(), heights.end(), [](scalar h) { return h < 0; }))
+    {
+        throw FatalError
+        (
+            "the surface at time " + timeName + " lies below the bed height of the origin (" + sectionText(s)
+          + "): expected the origin's height at or below the material's bed",
+            FatalError::inFile(s.dictFile) + ", key 'origin'"
+        );
+    }
     std::ostringstream header;
     header.imbue(std::locale::classic());
     header << std::setprecision(9)

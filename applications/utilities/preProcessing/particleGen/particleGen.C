@@ -522,8 +522,8 @@ int main(int argc, char** argv)
                         throw FatalError
                         (
                             "the gate cuts the material: a material particle lies at x = " + std::to_string(x[0])
-                          + ", between x = " + std::to_string(gx) + " and the gate's last layer; put the gate"
-                            " where the material ends",
+                          + ", within a quarter spacing of the gate's plane x = " + std::to_string(gx)
+                          + " or beyond it, under its top; put the gate where the material ends",
                             gate.where("x")
                         );
                     }
