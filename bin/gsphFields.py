@@ -12,6 +12,7 @@ and the front of a deposit sampled as tops in bins of one spacing
 import array
 import os
 import re
+import sys
 
 
 def times(case):
@@ -71,7 +72,11 @@ def read_time(case, name):
 
 
 def material(fields, name):
-    """The values of field name for the material particles (type 0)."""
+    """The values of field name for the material particles (type 0); a missing
+    field (or type) ends the script naming it, not with a traceback."""
+    for needed in (name, "type"):
+        if needed not in fields:
+            sys.exit("%s: the time directory has no field '%s'" % (os.path.basename(sys.argv[0]), needed))
     return [v for v, t in zip(fields[name], fields["type"]) if t == 0]
 
 

@@ -171,6 +171,21 @@ def chute_run(top):
           "chuteRun: an unknown setting is refused naming the valid ones, no folder made (%s)" % out.strip())
 
 
+def width_averaged_missing_field(top):
+    """channel3D's widthAveraged on a time without positions: it names the field, no traceback."""
+    case = os.path.join(top, "widthAveraged")
+    shutil.copytree(os.path.join(TUTORIALS, "granularDamBreak", "channel3D", "system"), os.path.join(case, "system"))
+    os.makedirs(os.path.join(case, "0.01"))
+    with open(os.path.join(case, "0.01", "type"), "w") as f:
+        f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n    class labelField;\n    object type;\n}\n\n"
+                "2\n(\n0\n1\n)\n")
+    proc = subprocess.run([os.path.join(TUTORIALS, "granularDamBreak", "channel3D", "widthAveraged")], cwd=case,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=dict(os.environ, GSPH_PROJECT_DIR=ROOT))
+    out = proc.stdout.decode(errors="replace")
+    check(proc.returncode == 1 and "no field 'position'" in out and "Traceback" not in out,
+          "widthAveraged without positions: names the field, no traceback (%s)" % out.strip()[-200:])
+
+
 def wall_friction_run(top):
     run = os.path.join(TUTORIALS, "granularDamBreak", "channel3D", "wallFrictionRun")
     solid = os.path.join(top, "wall3D")
@@ -254,6 +269,7 @@ def allrun_options(top):
 def main():
     top = tempfile.mkdtemp(prefix="gsph_setup_")
     allrun_options(top)
+    width_averaged_missing_field(top)
     dictionary_module(top)
     sweep_run(top)
     column_run(top)
