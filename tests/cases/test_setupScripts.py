@@ -27,7 +27,9 @@
 6. every tutorial's Allrun refuses an option it does not take, and
    channel3D's a bad angle after a good one, before it runs or writes
    anything, and prints its usage for -help; every Allclean refuses an
-   argument and removes nothing."""
+   argument and removes nothing;
+7. channel3D's widthAveraged, on a time without positions, names the
+   missing field instead of ending in a traceback."""
 
 import glob
 import math
