@@ -67,7 +67,7 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
                 throw FatalError("expected (min max) with max > min, found " + periodic.get<std::string>(axes[d]),
                                  periodic.where(axes[d]));
             }
-            halo_.setPeriodic(d, range[0], range[1]);
+            halo_.setPeriodic(d, range[0], range[1], periodic.where(axes[d]));
         }
     }
     if (dict.found("symmetryPlane")) readSymmetryPlanes(dict.subDict("symmetryPlane"), initial);
@@ -135,6 +135,41 @@ void BoundaryConditions::checkGroups(const ParticleSet& particles, scalar startT
                 "no boundary particle of the start time has group " + std::to_string(motions_[k].group())
               + " (field 'group'), so boundary '" + names_[k] + "' would act on nothing",
                 dict.subDict("boundaries").subDict(names_[k]).where("group")
+            );
+        }
+    }
+}
+
+void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar spacing, const Dictionary& dict) const
+{
+    const std::vector<std::string> axes{"x", "y", "z"};
+    for (int d = 0; d < dim; ++d)
+    {
+        if (!halo_.periodic(d)) continue;
+        std::vector<double> lo{std::numeric_limits<double>::max()}, hi{std::numeric_limits<double>::lowest()};
+        for (size_t i = 0; i < particles.nReal(); ++i)
+        {
+            lo[0] = std::min(lo[0], particles.position[i][d]);
+            hi[0] = std::max(hi[0], particles.position[i][d]);
+        }
+        // Over every rank of a decomposed run.
+        const Communicator& comm = Communicator::world();
+        comm.min(lo);
+        comm.max(hi);
+        const std::vector<double> range = dict.subDict("periodic").get<std::vector<double>>(axes[d]);
+        const scalar period = range[1] - range[0];
+        // A lattice of the spacing spans the period less one spacing.
+        const bool outside = lo[0] < range[0] - 0.5*spacing || hi[0] > range[1] + 0.5*spacing;
+        const bool gap = hi[0] - lo[0] < period - 2*spacing;
+        if (outside || gap)
+        {
+            throw FatalError
+            (
+                "the particles span " + axes[d] + " = " + std::to_string(lo[0]) + " to " + std::to_string(hi[0])
+              + (outside ? ", beyond the periodic range" : ", leaving a gap of more than a spacing in the periodic range")
+              + " (" + std::to_string(range[0]) + " " + std::to_string(range[1]) + "): expected the range the"
+                " particles fill",
+                dict.subDict("periodic").where(axes[d])
             );
         }
     }

@@ -29,6 +29,11 @@ public:
     //- at startTime (unless removed by then, after time 0; collective); dict is the one read.
     void checkGroups(const ParticleSet& particles, scalar startTime, const Dictionary& dict) const;
 
+    //- Error naming the periodic entry if the particles do not fill a periodic
+    //- direction's range (a gap of more than a spacing, or particles beyond it;
+    //- collective); dict is the one read.
+    void checkPeriodicSpan(const ParticleSet& particles, scalar spacing, const Dictionary& dict) const;
+
     //- Set the prescribed velocity of every boundary particle at time t.
     void applyVelocity(ParticleSet& particles, scalar t) const;
 

@@ -9,7 +9,7 @@
 namespace gsph
 {
 
-void Halo::setPeriodic(int d, scalar lo, scalar hi)
+void Halo::setPeriodic(int d, scalar lo, scalar hi, const std::string& where)
 {
     if (!(hi > lo))
     {
@@ -26,6 +26,7 @@ void Halo::setPeriodic(int d, scalar lo, scalar hi)
     periodic_[d] = true;
     lo_[d] = lo;
     hi_[d] = hi;
+    where_[d] = where;
 }
 
 void Halo::setSymmetryPlane(int d, scalar plane, int side)
@@ -94,7 +95,8 @@ void Halo::build(ParticleSet& particles, scalar width, const Decomposition* deco
             (
                 "periodic direction " + std::to_string(d) + " is " + std::to_string(hi_[d] - lo_[d])
               + " long, less than twice the neighbour search width " + std::to_string(width)
-              + "; make the periodic box longer"
+              + "; make the periodic box longer",
+                where_[d]
             );
         }
     }

@@ -12,6 +12,7 @@
 #include "particles/ParticleSet.H"
 
 #include <array>
+#include <string>
 
 namespace gsph
 {
@@ -23,8 +24,8 @@ public:
     //- No periodic direction, no symmetry plane.
     Halo() = default;
 
-    //- Make direction d periodic over [lo, hi).
-    void setPeriodic(int d, scalar lo, scalar hi);
+    //- Make direction d periodic over [lo, hi); where is the entry that asked for it, for errors.
+    void setPeriodic(int d, scalar lo, scalar hi, const std::string& where = "");
 
     //- A symmetry plane normal to direction d at x_d = plane, the particles on
     //- the side of sign side (+1: x_d > plane, -1: x_d < plane).
@@ -60,6 +61,8 @@ private:
     Vector lo_ = Vector::Zero();
     //- Upper bound of each periodic direction.
     Vector hi_ = Vector::Zero();
+    //- The entry that made each direction periodic (empty if none was given).
+    std::array<std::string, dim> where_{};
     //- Side of the particles of each direction's symmetry plane (0: none).
     std::array<int, dim> side_{};
     //- Position of each direction's symmetry plane.

@@ -329,6 +329,7 @@ SphCase SphCase::readAt
       ? Dictionary::readFile(boundaryFile) : Dictionary::empty(boundaryFile.string());
     BoundaryConditions boundaries(boundaryDict, particles);
     boundaries.checkGroups(particles, c.start.time, boundaryDict);
+    boundaries.checkPeriodicSpan(particles, spacing, boundaryDict);
 
     // The side walls of a narrow channel (absent: plane strain).
     const std::filesystem::path sidewallFile = caseDir/"constant/sidewallProperties";

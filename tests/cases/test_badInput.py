@@ -630,6 +630,9 @@ def defects():
                and append(c, GEN, "\nwallGroups\n{\n    left 3;\n}\n") and None, GEN, "gate/group", ["left wall"]))
     add(Defect("particleProperties: a spacing not the particles'", S,
                lambda c: set_value(c, PPROPS, "spacing", "0.004"), PPROPS, "spacing", ["not of this spacing"]))
+    add(Defect("boundaryProperties: a periodic range twice the particles'", S,
+               lambda c: (append(c, BOUND, "\nperiodic\n{\n    x (-0.4 0.45);\n}\n"), entry_line(c, BOUND, "x"))[1],
+               BOUND, "periodic/x", ["gap"]))
     add(Defect("0/id: two particles with one id", S,
                lambda c: set_binary(c, "0/id", 5, "<i", binary_value(c, "0/id", 6, "<i")), "0", None,
                ["'id'", "two particles"]))
