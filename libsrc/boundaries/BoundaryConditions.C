@@ -88,27 +88,12 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
             throw FatalError("domain max must exceed min in every direction", domain.where("max"));
         }
         // Over every rank of a decomposed run: the start's particles must be inside it.
-        long outside = 0;
-        for (size_t i = 0; i < initial.nReal(); ++i)
-        {
-            for (int d = 0; d < dim; ++d)
-            {
-                if (halo_.periodic(d)) continue;
-                const scalar x = initial.position[i][d];
-                if (!(x >= domainMin_[d] && x <= domainMax_[d]))
-                {
-                    ++outside;
-                    break;
-                }
-            }
-        }
-        outside = Communicator::world().sum(outside);
-        if (outside > 0)
+        if (Communicator::world().sum(escaped(initial) >= 0 ? 1L : 0L) > 0)
         {
             throw FatalError
             (
-                "the domain leaves out " + std::to_string(outside) + " of the start time's particles: expected"
-                " a box around every particle (material and walls)",
+                "the domain leaves out particles of the start time: expected a box around every particle"
+                " (material and walls)",
                 domain.where("min")
             );
         }

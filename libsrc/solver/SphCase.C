@@ -169,13 +169,11 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
 {
     const Communicator& comm = Communicator::world();
     const std::filesystem::path root = processorDirectory(caseDir, comm.rank());
-    std::string reason;
-    std::string where;
     std::vector<std::pair<scalar, std::string>> times;
     std::optional<Dictionary> controlDict;
     scalar wanted = 0;
     bool latest = true;
-    try
+    onEveryRank([&]
     {
         controlDict = readDict(caseDir, "system/controlDict");
         const TimeControl control(*controlDict);
@@ -198,13 +196,7 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
         }
         times = listTimes(root);
         if (times.empty()) throw FatalError("no time directory (run decomposePar first)", FatalError::inDirectory(root));
-    }
-    catch (const FatalError& e)
-    {
-        reason = e.reason();
-        where = e.where();
-    }
-    comm.throwIfAnyFailed(reason, where);
+    });
     // The latest time every rank has: a run stopped while writing left it on some ranks only.
     if (latest) wanted = comm.min(times.back().first);
     const std::string startName = findTime(times, wanted);
@@ -216,19 +208,13 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
     // This rank's own files first: an error in them must not leave the others
     // waiting in a reduction of the case's setup.
     TimeDirectory start;
-    try
+    onEveryRank([&]
     {
         start = TimeDirectory::read(root/startName);
         ParticleSet::fromFields(start.fields, "time directory '" + (root/startName).string() + "'");
-    }
-    catch (const FatalError& e)
-    {
-        reason = e.reason();
-        where = e.where();
-    }
-    comm.throwIfAnyFailed(reason, where);
+    });
     SphCase c;
-    try
+    onEveryRank([&]
     {
         c = readAt(caseDir, *controlDict, root, startName, std::move(start));
         const auto cuts = c.start.uniform.find("decomposition");
@@ -239,13 +225,7 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
         }
         Decomposition decomposition = Decomposition::read(Dictionary::readString(cuts->second, cutsFile.string()));
         c.system->decompose(std::make_unique<ProcessorDomain>(readDict(caseDir, "system/decomposeParDict"), std::move(decomposition)));
-    }
-    catch (const FatalError& e)
-    {
-        reason = e.reason();
-        where = e.where();
-    }
-    comm.throwIfAnyFailed(reason, where);
+    });
     return c;
 }
 

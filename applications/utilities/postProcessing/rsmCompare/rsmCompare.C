@@ -31,7 +31,6 @@
 #include "postProcessing/SurfaceError.H"
 #include "postProcessing/SurfaceProfile.H"
 
-#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -132,6 +131,19 @@ std::pair<scalar, std::string> pickTime(const fs::path& dir, const Column& colum
         }
     }
     return nearest;
+}
+
+//- The RSM of computed against reference (eq. 24); SurfaceError's errors name the reference's file.
+scalar rsmAgainst(const Surface& reference, const SurfaceProfile& computed)
+{
+    try
+    {
+        return SurfaceError(reference.profile, computed).rsm();
+    }
+    catch (const FatalError& e)
+    {
+        throw FatalError(e.reason(), "file '" + reference.file.string() + "'");
+    }
 }
 
 //- The surface.dat of time in a surfaceSample folder; error naming the file if it is absent.
@@ -260,19 +272,6 @@ int main(int argc, char** argv)
                     references.push_back(sampledSurface(refDir, pickTime(refDir, column, tauC)));
                 }
             }
-            // Eq. 24 divides by the reference's heights: a reference without any is no reference.
-            for (const Surface& reference : references)
-            {
-                const auto& h = reference.profile.heights();
-                if (std::none_of(h.begin(), h.end(), [](scalar value) { return value > 0; }))
-                {
-                    throw FatalError
-                    (
-                        "the reference surface is zero at every station: the RSM (eq. 24) is undefined",
-                        "file '" + reference.file.string() + "'"
-                    );
-                }
-            }
 
             // The rows: each run against the reference.
             std::vector<std::string> runDirs{"."};
@@ -309,7 +308,7 @@ int main(int argc, char** argv)
                             pickTime(run.caseDir, columns[c], runTauC)
                         )
                     );
-                    run.rsm.push_back(SurfaceError(references[c].profile, run.surfaces[c].profile).rsm());
+                    run.rsm.push_back(rsmAgainst(references[c], run.surfaces[c].profile));
                 }
                 runs.push_back(std::move(run));
             }

@@ -436,18 +436,18 @@ std::pair<std::string, int> snapshotScript
     return {script.str(), height};
 }
 
-//- The failure line at the written time nearest to requested: write failureLine.dat and, with a plotter, particles_<time>.png.
+//- The failure line of time, the written time timeName nearest to requested: write failureLine.dat and, with a plotter, particles_<time>.png.
 void snapshot
 (
     const fs::path& caseDir,
     const std::string& timeName,
+    const TimeDirectory& time,
     scalar requested,
     const Settings& s,
     const std::optional<Gnuplot>& gnuplot
 )
 {
     const fs::path dir = caseDir/timeName;
-    const TimeDirectory time = TimeDirectory::read(dir);
     const SectionParticles particles = sectionOf(time, dir, s, true);
     const FailureLine line = FailureLine::extract
     (
@@ -618,8 +618,18 @@ int main(int argc, char** argv)
                 std::cout << "Time = " << name << "  (" << t/s.scales.tauC() << " tau_c)  L = "
                           << profile.frontAt(s.frontThickness) << " m  H = " << profile.backHeight() << " m\n";
             }
-            // The snapshots' times (each written time once) and their fields, checked before anything is written.
-            std::vector<std::pair<std::string, scalar>> snapshots;
+            // The snapshots' times (each written time once, read with the time asked for) and their
+            // fields, checked before anything is written.
+            struct Snapshot
+            {
+                //- The written time's name.
+                std::string name;
+                //- Its time directory.
+                TimeDirectory time;
+                //- The time asked for (s).
+                scalar requested;
+            };
+            std::vector<Snapshot> snapshots;
             for (const scalar t : s.snapshotTimes)
             {
                 if (!reachedTime(caseDir, times, t))
@@ -633,10 +643,11 @@ int main(int argc, char** argv)
                 }
                 const std::string nearest = nearestTime(times, t).second;
                 const bool known = std::any_of(snapshots.begin(), snapshots.end(),
-                                               [&](const auto& snap) { return snap.first == nearest; });
+                                               [&](const Snapshot& snap) { return snap.name == nearest; });
                 if (known) continue;
-                sectionOf(TimeDirectory::read(caseDir/nearest), caseDir/nearest, s, true);
-                snapshots.emplace_back(nearest, t);
+                TimeDirectory time = TimeDirectory::read(caseDir/nearest);
+                sectionOf(time, caseDir/nearest, s, true);
+                snapshots.push_back({nearest, std::move(time), t});
             }
             // front.dat gathers every sampled time: those not sampled now must have these settings.
             for (const auto& [t, name] : times)
@@ -709,10 +720,10 @@ int main(int argc, char** argv)
                 gnuplot.emplace(caseDir/"postProcessing/plots");
             }
 
-            for (const auto& [name, requested] : snapshots)
+            for (const Snapshot& snap : snapshots)
             {
                 std::cout << "\n";
-                snapshot(caseDir, name, requested, s, gnuplot);
+                snapshot(caseDir, snap.name, snap.time, snap.requested, s, gnuplot);
             }
 
             if (gnuplot)
