@@ -72,6 +72,20 @@ for name, (spacing, l0, h0) in CASES.items():
         out = run("rsmCompare", case)
         check(os.path.isfile(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")),
               "a3.2: rsmCompare wrote its table")
+        # A measured reference that is zero everywhere: the RSM is undefined, and the error names its file.
+        zero = os.path.join(case, "zero.dat")
+        with open(zero, "w") as f:
+            f.write("0 0\n0.1 0\n")
+        rsm_dict = os.path.join(case, "system", "rsmCompareDict")
+        with open(rsm_dict) as f:
+            rsm_settings = f.read()
+        with open(rsm_dict, "w") as f:
+            f.write(rsm_settings.replace('reference   "reference/surfaceSample";', 'references { 1 "zero.dat"; }')
+                    .replace("times       (1 final);", "times       (1);"))
+        out = run("rsmCompare", case, "-noPlots", expect=1)
+        check("zero at every station" in out and zero in out, "a3.2: rsmCompare names the all-zero reference's file")
+        with open(rsm_dict, "w") as f:
+            f.write(rsm_settings)
         # surfaceSample refuses, before it writes anything: a bin width of no use, a snapshot
         # the run did not reach, and resampling one time with settings the others lack.
         sample_dict = os.path.join(case, "system", "surfaceSampleDict")
