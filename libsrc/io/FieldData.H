@@ -21,6 +21,18 @@ struct FieldData
     //- Integer fields (particle type, ...).
     std::map<std::string, std::vector<int>> labels;
 
+    //- The field called name of fields (scalars, vectors or labels); error at where if it is missing.
+    template<class Field>
+    static const Field& require(const std::map<std::string, Field>& fields, const std::string& name, const std::string& where)
+    {
+        const auto found = fields.find(name);
+        if (found == fields.end())
+        {
+            throw FatalError("expected the field '" + name + "', found none", where);
+        }
+        return found->second;
+    }
+
     //- The common length of all fields, 0 if there are none; throws if they disagree.
     size_t size() const
     {

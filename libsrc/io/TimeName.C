@@ -123,4 +123,13 @@ std::string findTime(const std::vector<std::pair<scalar, std::string>>& times, s
     return "";
 }
 
+std::pair<scalar, std::string> nearestTime(const std::vector<std::pair<scalar, std::string>>& times, scalar t)
+{
+    return *std::min_element
+    (
+        times.begin(), times.end(),
+        [t](const auto& a, const auto& b) { return std::abs(a.first - t) < std::abs(b.first - t); }
+    );
+}
+
 } // namespace gsph

@@ -40,4 +40,7 @@ bool sameTime(scalar a, scalar b);
 //- The name of the time of times (as listTimes gives them) that is t, or "" if none is.
 std::string findTime(const std::vector<std::pair<scalar, std::string>>& times, scalar t);
 
+//- The entry of times (not empty) nearest to t, the earlier of two as near.
+std::pair<scalar, std::string> nearestTime(const std::vector<std::pair<scalar, std::string>>& times, scalar t);
+
 } // namespace gsph

@@ -35,23 +35,6 @@ void applyFilter(std::vector<T>& v, const std::vector<char>& keep)
     v.resize(out);
 }
 
-//- Look up a required field of the map, with a clear error.
-template<class Map>
-const typename Map::mapped_type& requireField
-(
-    const Map& fields,
-    const std::string& name,
-    const std::string& where
-)
-{
-    const auto found = fields.find(name);
-    if (found == fields.end())
-    {
-        throw FatalError("missing particle field '" + name + "'", where);
-    }
-    return found->second;
-}
-
 } // namespace
 
 void ParticleSet::resize(size_t n)
@@ -222,15 +205,15 @@ FieldData ParticleSet::stateFields() const
 ParticleSet ParticleSet::fromFields(const FieldData& fields, const std::string& where)
 {
     ParticleSet p;
-    const auto& pos = requireField(fields.vectors, "position", where);
+    const auto& pos = FieldData::require(fields.vectors, "position", where);
     p.resize(pos.size());
     p.position = pos;
-    p.velocity = requireField(fields.vectors, "velocity", where);
-    p.density = requireField(fields.scalars, "density", where);
-    p.mass = requireField(fields.scalars, "mass", where);
-    p.type = requireField(fields.labels, "type", where);
-    p.group = requireField(fields.labels, "group", where);
-    p.id = requireField(fields.labels, "id", where);
+    p.velocity = FieldData::require(fields.vectors, "velocity", where);
+    p.density = FieldData::require(fields.scalars, "density", where);
+    p.mass = FieldData::require(fields.scalars, "mass", where);
+    p.type = FieldData::require(fields.labels, "type", where);
+    p.group = FieldData::require(fields.labels, "group", where);
+    p.id = FieldData::require(fields.labels, "id", where);
     const size_t n = pos.size();
     if
     (

@@ -110,4 +110,14 @@ TEST(TimeName, NamesTimeAtTheDigitsTheNameShows)
     EXPECT_FALSE(namesTime("1e-05", 2e-05));
 }
 
+TEST(TimeName, NearestTimeTakesTheEarlierOfTwoAsNear)
+{
+    // Binary fractions, so that 0.5 is exactly as near to 0.25 as to 0.75.
+    const std::vector<std::pair<scalar, std::string>> times{{0, "0"}, {0.25, "0.25"}, {0.75, "0.75"}};
+    EXPECT_EQ(nearestTime(times, 0.6).second, "0.75");
+    EXPECT_EQ(nearestTime(times, 0.1).second, "0");
+    EXPECT_EQ(nearestTime(times, 0.5).second, "0.25");
+    EXPECT_EQ(nearestTime(times, 5.0).second, "0.75");
+}
+
 } // namespace timeNameTest

@@ -98,18 +98,10 @@ int main(int argc, char** argv)
 
             const std::string timeName = chosenTime(caseDir, app.options());
             const TimeDirectory whole = TimeDirectory::read(caseDir/timeName);
-            const auto found = whole.fields.vectors.find("position");
-            if (found == whole.fields.vectors.end())
-            {
-                throw FatalError("missing particle field 'position'", FatalError::inDirectory(caseDir/timeName));
-            }
-            const std::vector<Vector>& x = found->second;
+            const std::string where = FatalError::inDirectory(caseDir/timeName);
+            const std::vector<Vector>& x = FieldData::require(whole.fields.vectors, "position", where);
             const size_t n = whole.fields.size();
-            const auto types = whole.fields.labels.find("type");
-            if (types == whole.fields.labels.end())
-            {
-                throw FatalError("missing particle field 'type'", FatalError::inDirectory(caseDir/timeName));
-            }
+            const std::vector<int>& type = FieldData::require(whole.fields.labels, "type", where);
             if (static_cast<size_t>(parts) > n)
             {
                 throw FatalError
@@ -119,7 +111,7 @@ int main(int argc, char** argv)
                     dict.where("numberOfSubdomains")
                 );
             }
-            const std::vector<double> weight = weights.of(types->second, n);
+            const std::vector<double> weight = weights.of(type, n);
             const Decomposition decomposition = Decomposition::build(*method, parts, x, weight, n, Communicator::world());
             std::vector<std::vector<size_t>> members(static_cast<size_t>(parts));
             std::vector<double> loads(static_cast<size_t>(parts), 0);

@@ -146,12 +146,10 @@ int main(int argc, char** argv)
                     }
                     append(whole.fields, part.fields, r == 0, roots[r]/name);
                 }
-                const auto ids = whole.fields.labels.find("id");
-                if (ids == whole.fields.labels.end()) throw FatalError("missing particle field 'id'", FatalError::inDirectory(roots.front()/name));
+                const std::vector<int>& id = FieldData::require(whole.fields.labels, "id", FatalError::inDirectory(roots.front()/name));
                 const size_t n = whole.fields.size();
                 std::vector<size_t> order(n);
                 std::iota(order.begin(), order.end(), size_t(0));
-                const std::vector<int>& id = ids->second;
                 std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return id[a] < id[b]; });
                 for (size_t k = 1; k < n; ++k)
                 {
