@@ -12,7 +12,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(GSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GSPH_NATIVE "Tune for the build machine (-march=native)" ON)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wpedantic)
 # Calls inside the shared library bind locally (no PLT, inlinable).
 add_compile_options(-fno-semantic-interposition)
 if(GSPH_NATIVE AND NOT GSPH_SANITIZE)

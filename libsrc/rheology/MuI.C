@@ -17,7 +17,7 @@ MuI::MuI(const Dictionary& coeffs)
     law_((coeffs.checkKeys(FrictionLaw::keys()), coeffs))
 {}
 
-scalar MuI::viscosity(scalar gammaDot, scalar p, scalar rho) const
+scalar MuI::viscosity(scalar gammaDot, scalar p, scalar /*rho*/) const
 {
     const scalar pc = std::max(p, scalar(0));
     if (pc <= 0) return 0;

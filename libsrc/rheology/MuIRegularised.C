@@ -26,7 +26,7 @@ MuIRegularised::MuIRegularised(const Dictionary& coeffs)
     alphaR_(coeffs.getBounded<double>("alphaR", 1e-12, 1e6))
 {}
 
-scalar MuIRegularised::viscosity(scalar gammaDot, scalar p, scalar rho) const
+scalar MuIRegularised::viscosity(scalar gammaDot, scalar p, scalar /*rho*/) const
 {
     const scalar pc = std::max(p, scalar(0));
     return law_.friction(gammaDot, pc)*pc/std::sqrt(gammaDot*gammaDot + alphaR_*alphaR_);

@@ -17,7 +17,7 @@ public:
     std::string name() const override { return "newtonian"; }
 
     //- rho nu, whatever the strain rate.
-    scalar viscosity(scalar gammaDot, scalar p, scalar rho) const override { return rho*nu_; }
+    scalar viscosity(scalar /*gammaDot*/, scalar /*p*/, scalar rho) const override { return rho*nu_; }
 
     //- Kinematic viscosity.
     scalar nu() const { return nu_; }

@@ -37,10 +37,10 @@ public:
     virtual bool frictional() const { return false; }
 
     //- Friction coefficient mu(I) at (gammaDot, p); 0 for non-frictional models.
-    virtual scalar friction(scalar gammaDot, scalar p) const { return 0; }
+    virtual scalar friction(scalar /*gammaDot*/, scalar /*p*/) const { return 0; }
 
     //- Inertial number I at (gammaDot, p); 0 for non-frictional models.
-    virtual scalar inertialNumber(scalar gammaDot, scalar p) const { return 0; }
+    virtual scalar inertialNumber(scalar /*gammaDot*/, scalar /*p*/) const { return 0; }
 
     //- Static friction coefficient mu_s; 0 for non-frictional models.
     virtual scalar staticFriction() const { return 0; }

@@ -29,7 +29,7 @@ public:
 
 protected:
     //- No relaxation below yield: the plastic limit alone bounds the stress.
-    scalar relaxationRate(scalar eta) const override { return 0; }
+    scalar relaxationRate(scalar /*eta*/) const override { return 0; }
 };
 
 } // namespace gsph

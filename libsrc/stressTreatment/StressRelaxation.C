@@ -160,9 +160,9 @@ scalar StressRelaxation::relaxationRate(scalar eta) const
 
 scalar StressRelaxation::viscousTimeStep
 (
-    const ParticleSet& particles,
-    const StressInputs& in,
-    scalar h
+    const ParticleSet& /*particles*/,
+    const StressInputs& /*in*/,
+    scalar /*h*/
 ) const
 {
     return std::numeric_limits<scalar>::infinity();

@@ -42,7 +42,7 @@ public:
     virtual std::string name() const = 0;
 
     //- Register any state the treatment carries as extra particle fields.
-    virtual void initialise(ParticleSet& particles) const {}
+    virtual void initialise(ParticleSet& /*particles*/) const {}
 
     //- The deviatoric stress tau_i for the momentum equation at the current stage.
     virtual void stress
@@ -55,16 +55,16 @@ public:
     //- Advance the material particles' carried state from its value at the start of the step over dt.
     virtual void advance
     (
-        ParticleSet& particles,
-        const std::vector<std::vector<scalar>>& extraAtStart,
-        const StressInputs& in,
-        const Rheology& rheology,
-        scalar dt
+        ParticleSet& /*particles*/,
+        const std::vector<std::vector<scalar>>& /*extraAtStart*/,
+        const StressInputs& /*in*/,
+        const Rheology& /*rheology*/,
+        scalar /*dt*/
     ) const {}
 
     //- Keep the stress tau[w] that each real wall particle w presents to the material in
     //- its carried state, so that it is written (treatments without state keep nothing).
-    virtual void storeWallStress(ParticleSet& particles, const std::vector<Tensor>& tau) const {}
+    virtual void storeWallStress(ParticleSet& /*particles*/, const std::vector<Tensor>& /*tau*/) const {}
 
     //- Largest stable step of the viscous term for smoothing length h.
     virtual scalar viscousTimeStep(const ParticleSet& particles, const StressInputs& in, scalar h) const = 0;
@@ -80,7 +80,7 @@ public:
     virtual bool needsFrictionalRheology() const { return false; }
 
     //- Extra squared wave speed the treatment adds to the sound speed (e.g. shear waves).
-    virtual scalar extraWaveSpeedSquared(scalar rho) const { return 0; }
+    virtual scalar extraWaveSpeedSquared(scalar /*rho*/) const { return 0; }
 
     //- The bound of the compact part, in units of rho0 c0 h: coeffs' compactViscosityFraction
     //- (default 0.02, between 0 and 0.2).

@@ -14,7 +14,7 @@ namespace
 const StressTreatment::Selector::Add<ViscosityCap> addViscosityCap("viscosityCap");
 }
 
-ViscosityCap::ViscosityCap(const Dictionary& coeffs, const Rheology& rheology, scalar rho0, scalar c0)
+ViscosityCap::ViscosityCap(const Dictionary& coeffs, const Rheology& rheology, scalar /*rho0*/, scalar /*c0*/)
 :
     etaMax_
     (
@@ -35,7 +35,7 @@ ViscosityCap::ViscosityCap(const Dictionary& coeffs, const Rheology& rheology, s
 
 void ViscosityCap::stress
 (
-    const ParticleSet& particles,
+    const ParticleSet& /*particles*/,
     const StressInputs& in,
     std::vector<Tensor>& tau
 ) const

@@ -43,7 +43,7 @@ public:
 
     //- Register any history the scheme carries between steps as extra particle
     //- fields; called once the system has registered the treatment's fields.
-    virtual void initialise(ParticleSet& particles) {}
+    virtual void initialise(ParticleSet& /*particles*/) {}
 
     //- The extra fields initialise registers of the scheme's own (not the
     //- history it keeps of the treatment's fields, which goes with them).
@@ -56,7 +56,7 @@ public:
     virtual std::map<std::string, scalar> state() const { return {}; }
 
     //- Resume from the state of a time directory; historyFound says whether its history fields were read.
-    virtual void restore(const std::map<std::string, scalar>& state, bool historyFound) {}
+    virtual void restore(const std::map<std::string, scalar>& /*state*/, bool /*historyFound*/) {}
 };
 
 } // namespace gsph
