@@ -10,8 +10,6 @@
 
 #include "core/Dimension.H"
 
-#include <boost/property_tree/ptree.hpp>
-
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -57,9 +55,6 @@ public:
 
     //- The entry names in file order (the FoamFile header excluded).
     std::vector<std::string> keys() const;
-
-    //- The entries as a property tree (values as canonical text, sub-dictionaries as children).
-    const boost::property_tree::ptree& tree() const { return tree_; }
 
     //- Whether the file had a FoamFile header (top-level dictionary only).
     bool hasHeader() const { return static_cast<bool>(header_); }
@@ -198,8 +193,6 @@ private:
     std::vector<Entry> entries_;
     //- The sub-dictionaries, indexed by Entry::subDict.
     std::vector<Dictionary> subDicts_;
-    //- The entries as a property tree.
-    boost::property_tree::ptree tree_;
     //- The FoamFile header, null if absent.
     std::shared_ptr<const Dictionary> header_;
 };

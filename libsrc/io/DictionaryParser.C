@@ -393,7 +393,6 @@ void Dictionary::Parser::parseSubDict(Dictionary& dict, const Token& key, bool f
         }
         return;
     }
-    dict.tree_.push_back({key.text, child.tree_});
     dict.entries_.push_back({key.text, file_, key.line, {}, static_cast<int>(dict.subDicts_.size())});
     dict.subDicts_.push_back(std::move(child));
 }
@@ -458,7 +457,6 @@ void Dictionary::Parser::parseValue(Dictionary& dict, const Token& key)
             lastLine = token.line;
         }
     }
-    dict.tree_.push_back({key.text, boost::property_tree::ptree(joined(entry.tokens))});
     dict.entries_.push_back(std::move(entry));
 }
 

@@ -112,14 +112,13 @@ TEST(Dictionary, readsScalarsIntegersAndWords)
     EXPECT_FALSE(dict.isDict("dt"));
     EXPECT_EQ(dict.lineOf("name"), 4);
     EXPECT_EQ(dict.where("name"), "file 'system/controlDict', line 4, key 'name'");
-    EXPECT_EQ(dict.tree().get<std::string>("dt"), "1e-4");
+    EXPECT_EQ(dict.get<std::string>("dt"), "1e-4");
 }
 
 TEST(Dictionary, joinsMultiTokenValuesWithOneSpace)
 {
     const Dictionary dict = Dictionary::readString("solver  a   b\tc ;\n", "test.dict");
     EXPECT_EQ(dict.get<std::string>("solver"), "a b c");
-    EXPECT_EQ(dict.tree().get<std::string>("solver"), "a b c");
 }
 
 TEST(Dictionary, readsNestedDictionariesWithTheirLocations)
@@ -153,8 +152,8 @@ TEST(Dictionary, readsNestedDictionariesWithTheirLocations)
     );
     EXPECT_EQ(dict.subDict("inline").subDict("b").get<int>("c"), 2);
     EXPECT_EQ(dict.lineOf("after"), 10);
-    EXPECT_EQ(dict.tree().get<std::string>("rheology.muIRegularisedCoeffs.d"), "0.5e-3");
-    EXPECT_EQ(dict.tree().get<std::string>("inline.b.c"), "2");
+    EXPECT_EQ(coeffs.get<std::string>("d"), "0.5e-3");
+    EXPECT_EQ(dict.subDict("inline").subDict("b").get<std::string>("c"), "2");
 }
 
 TEST(Dictionary, readsTheFoamFileHeaderApartFromTheEntries)
@@ -167,7 +166,6 @@ TEST(Dictionary, readsTheFoamFileHeaderApartFromTheEntries)
     );
     EXPECT_EQ(dict.keys(), std::vector<std::string>{"endTime"});
     EXPECT_FALSE(dict.found("FoamFile"));
-    EXPECT_EQ(dict.tree().count("FoamFile"), 0U);
     ASSERT_TRUE(dict.hasHeader());
     EXPECT_EQ(dict.header().get<std::string>("object"), "controlDict");
     EXPECT_EQ(dict.header().get<std::string>("class"), "dictionary");
@@ -213,12 +211,8 @@ TEST(Dictionary, readsVectorsAndNestedLists)
     EXPECT_EQ(dict.get<std::vector<double>>("numbers"), (std::vector<double>{1, 2.5, -300}));
     EXPECT_EQ(dict.get<std::vector<std::string>>("names"), (std::vector<std::string>{"a b", "c"}));
     EXPECT_TRUE(dict.get<std::vector<double>>("none").empty());
-    EXPECT_EQ(dict.tree().get<std::string>("g"), vectorText(-1));
-    EXPECT_EQ
-    (
-        dict.tree().get<std::string>("blocks"),
-        "(" + vectorText(0) + " " + vectorText(10) + ")"
-    );
+    EXPECT_EQ(dict.get<std::string>("g"), vectorText(-1));
+    EXPECT_EQ(dict.get<std::string>("blocks"), "(" + vectorText(0) + " " + vectorText(10) + ")");
     EXPECT_EQ(dict.get<std::string>("names"), "(\"a b\" c)");
 }
 
