@@ -160,8 +160,7 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
             const scalar mj = m[j];
             const scalar inverseR2 = 1/(r2 + eta2);
             const scalar continuity = pair::continuity(1, vij, gradW);
-            // Eq 22, with the same 0.01 h^2 regularisation as the pair terms.
-            const scalar mu = std::abs(h*vij.dot(rij))*inverseR2;
+            const scalar mu = pair::viscousSignal(h, vij, rij, inverseR2);
             drho += mj*continuity;
             muMax = std::max(muMax, mu);
             if (real)
@@ -200,7 +199,7 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
             // Viscous terms see walls through their extrapolated velocity.
             const Vector vijViscous = viscous ? Vector(vvi - wallVelocity[j]) : vij;
             const Vector corrected = correct
-                ? Vector(0.5*(gradientCorrection[i] + gradientCorrection[j])*gradW) : gradW;
+                ? pair::correctedGradient(gradientCorrection[i], gradientCorrection[j], gradW) : gradW;
             Vector f = pair::pressure(1, pi, pOverRho2[j], corrected);
             if constexpr (CoulombWalls)
             {
@@ -227,10 +226,7 @@ void ForcePass::run(const Inputs& in, FrictionBounds& friction)
             if constexpr (stressTerm)
             {
                 f += pair::stress(1, tauOverRho2[i], tauOverRho2[j], corrected);
-                const scalar etaI = compactViscosity[i];
-                const scalar etaJ = compactViscosity[j];
-                // Harmonic mean: the smaller viscosity governs a pair across a yield surface.
-                const scalar etaSum = etaI + etaJ > 0 ? 4*etaI*etaJ/(etaI + etaJ) : 0;
+                const scalar etaSum = pair::harmonicViscositySum(compactViscosity[i], compactViscosity[j]);
                 f += pair::laminarViscosity
                 (
                     1, 0.5*(laplacianCorrection[i] + laplacianCorrection[j])*etaSum,

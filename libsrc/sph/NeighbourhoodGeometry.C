@@ -58,10 +58,9 @@ void NeighbourhoodGeometry::compute
         {
             const bool real = static_cast<size_t>(j) < nReal;
             const scalar F = kernel->gradientFactor(r2);
-            // Rank-one updates column by column (no tensor temporary).
             const Vector Frij = F*rij;
-            Mi.noalias() -= (volume[j]*Frij)*rij.transpose();
-            if (real) M[j].noalias() -= (volume[i]*Frij)*rij.transpose();
+            pair::addMomentMatrix(Mi, volume[j], Frij, rij);
+            if (real) pair::addMomentMatrix(M[j], volume[i], Frij, rij);
             if (gradient)
             {
                 const Vector vij = vi - velocity[j];
@@ -70,7 +69,7 @@ void NeighbourhoodGeometry::compute
             }
             if (laplacian)
             {
-                const scalar term = F*r2*r2/(r2 + eta2);
+                const scalar term = pair::laplacianMoment(F, r2, eta2);
                 Si += volume[j]*term;
                 if (real) S[j] += volume[i]*term;
             }

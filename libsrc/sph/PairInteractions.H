@@ -32,6 +32,40 @@ inline Vector stress(scalar mj, const Tensor& tauOverRho2i, const Tensor& tauOve
     return mj*(tauOverRho2i + tauOverRho2j)*gradW;
 }
 
+//- The kernel gradient corrected by the mean of the pair's correction matrices: (C_i + C_j)/2 gradW.
+inline Vector correctedGradient(const Tensor& Ci, const Tensor& Cj, const Vector& gradW)
+{
+    return 0.5*(Ci + Cj)*gradW;
+}
+
+//- The viscous signal of a pair (eq 22), which bounds the time step: |h v_ij . r_ij|/(r^2 + 0.01 h^2).
+inline scalar viscousSignal(scalar h, const Vector& vij, const Vector& rij, scalar inverseR2)
+{
+    return std::abs(h*vij.dot(rij))*inverseR2;
+}
+
+//- The viscosity sum eta_i + eta_j of a pair taken as twice their harmonic mean,
+//- 4 eta_i eta_j/(eta_i + eta_j) (0 if both are 0): the smaller viscosity governs
+//- a pair across a yield surface.
+inline scalar harmonicViscositySum(scalar etaI, scalar etaJ)
+{
+    return etaI + etaJ > 0 ? 4*etaI*etaJ/(etaI + etaJ) : 0;
+}
+
+//- Add the moment matrix contribution -(m_j/rho_j) F r_ij (x) r_ij to M (its inverse is the
+//- kernel-gradient correction; Frij = F r_ij = gradW); a rank-one update, no tensor temporary.
+inline void addMomentMatrix(Tensor& M, scalar volumej, const Vector& Frij, const Vector& rij)
+{
+    M.noalias() -= (volumej*Frij)*rij.transpose();
+}
+
+//- A pair's term of the Laplacian correction's sum, F r^4/(r^2 + eta^2) (times m_j/rho_j:
+//- -dim over the sum is the correction; 1 in a full neighbourhood).
+inline scalar laplacianMoment(scalar F, scalar r2, scalar eta2)
+{
+    return F*r2*r2/(r2 + eta2);
+}
+
 //- Add the velocity gradient contribution (m_j/rho_j) (v_j - v_i) (x) gradW to L
 //- (a rank-one update column by column: no tensor temporary).
 inline void addVelocityGradient(Tensor& L, scalar volumej, const Vector& vij, const Vector& gradW)
