@@ -5,6 +5,7 @@
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 
+#include <algorithm>
 #include <limits>
 
 namespace gsph
@@ -246,6 +247,11 @@ bool BoundaryConditions::isWall(int g) const
         if (m.group() == g) return m.kind() == BoundaryMotion::Kind::fixed;
     }
     return true;
+}
+
+bool BoundaryConditions::lists(int g) const
+{
+    return std::any_of(motions_.begin(), motions_.end(), [g](const BoundaryMotion& m) { return m.group() == g; });
 }
 
 Vector BoundaryConditions::groupVelocity(int g, scalar t) const

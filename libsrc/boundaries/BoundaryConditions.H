@@ -70,6 +70,9 @@ public:
     //- True if group g is a fixed wall (listed as fixed, or not listed).
     bool isWall(int g) const;
 
+    //- True if boundaryProperties lists group g.
+    bool lists(int g) const;
+
 private:
     //- Set the domain box to the initial particles' box grown by half its size.
     void defaultDomain(const ParticleSet& initial);

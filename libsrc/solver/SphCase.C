@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <utility>
 
 namespace gsph
 {
@@ -76,6 +77,52 @@ void checkSpacing(const ParticleSet& particles, scalar spacing, const Dictionary
           + " m (particleGen writes both: run it again, with -overwrite, and remove the later times)",
             particleProps.where("spacing")
         );
+    }
+}
+
+//- At the first step, error naming particleProperties' nMaterial or nBoundary unless the
+//- start time's particles (over every rank) are as many as that record says (particleGen
+//- writes both; rsmCompare's table reads them). A gate the record names (gateGroup) that
+//- boundaryProperties does not list gets a note: it stays where it is, a fixed wall.
+void checkParticleRecord
+(
+    const ParticleSet& particles,
+    const Dictionary& particleProps,
+    const BoundaryConditions& boundaries,
+    long startIndex
+)
+{
+    if (startIndex != 0) return;
+    const int gateGroup = particleProps.getOrDefault<int>("gateGroup", 0);
+    long nMaterial = 0, nBoundary = 0, nGate = 0;
+    for (size_t i = 0; i < particles.nReal(); ++i)
+    {
+        if (particles.type[i] == material) ++nMaterial;
+        else ++nBoundary;
+        if (particles.type[i] == boundary && gateGroup > 0 && particles.group[i] == gateGroup) ++nGate;
+    }
+    // Over every rank of a decomposed run.
+    const Communicator& comm = Communicator::world();
+    nMaterial = comm.sum(nMaterial);
+    nBoundary = comm.sum(nBoundary);
+    nGate = comm.sum(nGate);
+    for (const auto& [key, count] : {std::make_pair("nMaterial", nMaterial), std::make_pair("nBoundary", nBoundary)})
+    {
+        if (particleProps.found(key) && particleProps.get<long>(key) != count)
+        {
+            throw FatalError
+            (
+                "the start time holds " + std::to_string(count) + (key == std::string("nMaterial") ? " material" : " boundary")
+              + " particles, not the " + particleProps.get<std::string>(key) + " that particleGen recorded"
+                " (it writes both: run it again, with -overwrite, or mend the record)",
+                particleProps.where(key)
+            );
+        }
+    }
+    if (nGate > 0 && !boundaries.lists(gateGroup) && comm.master())
+    {
+        std::cout << "Note: the gate's group " << gateGroup << " (gateGroup of " << particleProps.fileName()
+                  << ") has no boundary in boundaryProperties: the gate stays, a fixed wall\n\n";
     }
 }
 
@@ -310,6 +357,7 @@ SphCase SphCase::readAt
     BoundaryConditions boundaries(boundaryDict, particles);
     boundaries.checkGroups(particles, c.start.time, boundaryDict);
     boundaries.checkPeriodicSpan(particles, spacing, boundaryDict);
+    checkParticleRecord(particles, particleProps, boundaries, c.start.timeIndex);
 
     // The side walls of a narrow channel (absent: plane strain).
     const std::filesystem::path sidewallFile = caseDir/"constant/sidewallProperties";

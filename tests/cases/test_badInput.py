@@ -630,6 +630,12 @@ def defects():
                and append(c, GEN, "\nwallGroups\n{\n    left 3;\n}\n") and None, GEN, "gate/group", ["left wall"]))
     add(Defect("particleProperties: a spacing not the particles'", S,
                lambda c: set_value(c, PPROPS, "spacing", "0.004"), PPROPS, "spacing", ["not of this spacing"]))
+    add(Defect("particleProperties: nMaterial not the particles'", S,
+               lambda c: set_value(c, PPROPS, "nMaterial", "999"), PPROPS, "nMaterial",
+               ["material particles, not the 999 that particleGen recorded"]))
+    add(Defect("particleProperties: nBoundary not the particles'", S,
+               lambda c: set_value(c, PPROPS, "nBoundary", "7"), PPROPS, "nBoundary",
+               ["boundary particles, not the 7 that particleGen recorded"]))
     add(Defect("boundaryProperties: a periodic range twice the particles'", S,
                lambda c: (append(c, BOUND, "\nperiodic\n{\n    x (-0.4 0.45);\n}\n"), entry_line(c, BOUND, "x"))[1],
                BOUND, "periodic/x", ["gap"]))
@@ -689,6 +695,18 @@ def main():
         out = run("granularSPHFoam", sane)
         check("End" in out and os.path.isdir(os.path.join(sane, "0.02")),
               "the unmodified case runs to endTime")
+        check("Note: the gate" not in out, "a gate that boundaryProperties lists gets no note")
+
+        # A gate that boundaryProperties leaves out stays, a fixed wall: the run says so.
+        kept = os.path.join(top, "gateKept")
+        shutil.copytree(base_solver, kept)
+        text = read_text(kept, BOUND)
+        gate = re.search(r"\n    gate\n    \{[^}]*\}", text)
+        check(gate is not None, "setup: the gate's entry found in %s" % BOUND)
+        write_text(kept, BOUND, text[:gate.start()] + text[gate.end():])
+        out = run("granularSPHFoam", kept)
+        check("Note: the gate's group 2" in out and "the gate stays, a fixed wall" in out,
+              "a gate that boundaryProperties does not list gets a note that it stays")
 
         # The command line: an abbreviation is not guessed, a stray word is refused.
         for args, words in ((["-o"], "unrecognised option '-o'"), (["stray"], "belongs to none")):
