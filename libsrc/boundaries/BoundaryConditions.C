@@ -99,6 +99,15 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
             );
         }
     }
+    // Periodic axes bound nothing.
+    Vector lo = domainMin_, hi = domainMax_;
+    for (int d = 0; d < dim; ++d)
+    {
+        if (!halo_.periodic(d)) continue;
+        lo[d] = std::numeric_limits<scalar>::lowest();
+        hi[d] = std::numeric_limits<scalar>::max();
+    }
+    outlets_.checkWithin(lo, hi);
 }
 
 void BoundaryConditions::checkGroups(const ParticleSet& particles, scalar startTime, const Dictionary& dict) const

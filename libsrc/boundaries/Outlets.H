@@ -36,6 +36,10 @@ public:
     //- The number of outlet boxes.
     size_t boxCount() const { return boxes_.size(); }
 
+    //- Refuse a box that lies wholly outside the domain box [lo, hi] (a periodic axis
+    //- spans everything), naming its entry: material would leave the domain before it reached it.
+    void checkWithin(const Vector& lo, const Vector& hi) const;
+
     //- Refuse a box within reach (the kernel's support) of a wall particle or
     //- with material inside it, naming its entry (collective over the ranks).
     void checkClearOf(const ParticleSet& particles, scalar reach) const;

@@ -421,6 +421,10 @@ def defects():
     add(Defect("boundaryProperties: an outlet within the kernel's reach of the floor", S,
                lambda c: append(c, BOUND, "\noutlets\n{\n    bin { min (0.1 -1); max (0.3 -0.015); }\n}\n") + 2,
                BOUND, "bin", ["outlet 'bin'", "kernel's reach"]))
+    # The default domain is the start's particles' box grown by half its size: down to y = -0.12 m.
+    add(Defect("boundaryProperties: an outlet below the domain", S,
+               lambda c: append(c, BOUND, "\noutlets\n{\n    bin { min (0.1 -2); max (0.3 -1); }\n}\n") + 2,
+               BOUND, "bin", ["outlet 'bin' lies outside the domain", "along y"]))
     add(Defect("boundaryProperties: an outlet over the material", S,
                lambda c: append(c, BOUND, "\noutlets\n{\n    bin { min (0.02 0.05); max (0.03 0.1); }\n}\n") + 2,
                BOUND, "bin", ["outlet 'bin'", "of material at the start"]))
