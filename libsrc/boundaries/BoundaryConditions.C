@@ -135,7 +135,7 @@ void BoundaryConditions::checkGroups(const ParticleSet& particles, scalar startT
     }
 }
 
-void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar spacing, const Dictionary& dict) const
+void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar spacing) const
 {
     const std::vector<std::string> axes{"x", "y", "z"};
     for (int d = 0; d < dim; ++d)
@@ -151,10 +151,10 @@ void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar 
         const Communicator& comm = Communicator::world();
         comm.min(lo);
         comm.max(hi);
-        const std::vector<double> range = dict.subDict("periodic").get<std::vector<double>>(axes[d]);
-        const scalar period = range[1] - range[0];
+        const scalar min = halo_.periodicMin(d), max = halo_.periodicMax(d);
+        const scalar period = max - min;
         // A lattice of the spacing spans the period less one spacing.
-        const bool outside = lo[0] < range[0] - 0.5*spacing || hi[0] > range[1] + 0.5*spacing;
+        const bool outside = lo[0] < min - 0.5*spacing || hi[0] > max + 0.5*spacing;
         const bool gap = hi[0] - lo[0] < period - 2*spacing;
         if (outside || gap)
         {
@@ -162,9 +162,9 @@ void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar 
             (
                 "the particles span " + axes[d] + " = " + std::to_string(lo[0]) + " to " + std::to_string(hi[0])
               + (outside ? ", beyond the periodic range" : ", leaving a gap of more than a spacing in the periodic range")
-              + " (" + std::to_string(range[0]) + " " + std::to_string(range[1]) + "): expected the range the"
+              + " (" + std::to_string(min) + " " + std::to_string(max) + "): expected the range the"
                 " particles fill",
-                dict.subDict("periodic").where(axes[d])
+                halo_.periodicWhere(d)
             );
         }
     }

@@ -31,8 +31,8 @@ public:
 
     //- Error naming the periodic entry if the particles do not fill a periodic
     //- direction's range (a gap of more than a spacing, or particles beyond it;
-    //- collective); dict is the one read.
-    void checkPeriodicSpan(const ParticleSet& particles, scalar spacing, const Dictionary& dict) const;
+    //- collective).
+    void checkPeriodicSpan(const ParticleSet& particles, scalar spacing) const;
 
     //- Set the prescribed velocity of every boundary particle at time t.
     void applyVelocity(ParticleSet& particles, scalar t) const;

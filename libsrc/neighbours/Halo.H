@@ -37,6 +37,15 @@ public:
     //- True if direction d is periodic.
     bool periodic(int d) const { return periodic_[d]; }
 
+    //- Lower bound of periodic direction d.
+    scalar periodicMin(int d) const { return lo_[d]; }
+
+    //- Upper bound of periodic direction d.
+    scalar periodicMax(int d) const { return hi_[d]; }
+
+    //- The entry that made direction d periodic, for errors (empty if none was given).
+    const std::string& periodicWhere(int d) const { return where_[d]; }
+
     //- The side (+1 or -1) of the particles of direction d's symmetry plane; 0 for none.
     int symmetrySide(int d) const { return side_[d]; }
 

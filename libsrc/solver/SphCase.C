@@ -356,7 +356,7 @@ SphCase SphCase::readAt
       ? Dictionary::readFile(boundaryFile) : Dictionary::empty(boundaryFile.string());
     BoundaryConditions boundaries(boundaryDict, particles);
     boundaries.checkGroups(particles, c.start.time, boundaryDict);
-    boundaries.checkPeriodicSpan(particles, spacing, boundaryDict);
+    boundaries.checkPeriodicSpan(particles, spacing);
     checkParticleRecord(particles, particleProps, boundaries, c.start.timeIndex);
 
     // The side walls of a narrow channel (absent: plane strain).
