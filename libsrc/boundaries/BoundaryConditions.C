@@ -99,7 +99,7 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
             );
         }
     }
-    // Periodic axes bound nothing.
+    // The domain bounds no periodic axis.
     Vector lo = domainMin_, hi = domainMax_;
     for (int d = 0; d < dim; ++d)
     {
@@ -107,7 +107,7 @@ BoundaryConditions::BoundaryConditions(const Dictionary& dict, const ParticleSet
         lo[d] = std::numeric_limits<scalar>::lowest();
         hi[d] = std::numeric_limits<scalar>::max();
     }
-    outlets_.checkWithin(lo, hi);
+    outlets_.checkOverlaps(lo, hi);
 }
 
 void BoundaryConditions::checkGroups(const ParticleSet& particles, scalar startTime, const Dictionary& dict) const
@@ -151,10 +151,10 @@ void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar 
         const Communicator& comm = Communicator::world();
         comm.min(lo);
         comm.max(hi);
-        const scalar min = halo_.periodicMin(d), max = halo_.periodicMax(d);
-        const scalar period = max - min;
+        const scalar periodMin = halo_.periodicMin(d), periodMax = halo_.periodicMax(d);
+        const scalar period = periodMax - periodMin;
         // A lattice of the spacing spans the period less one spacing.
-        const bool outside = lo[0] < min - 0.5*spacing || hi[0] > max + 0.5*spacing;
+        const bool outside = lo[0] < periodMin - 0.5*spacing || hi[0] > periodMax + 0.5*spacing;
         const bool gap = hi[0] - lo[0] < period - 2*spacing;
         if (outside || gap)
         {
@@ -162,7 +162,7 @@ void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar 
             (
                 "the particles span " + axes[d] + " = " + std::to_string(lo[0]) + " to " + std::to_string(hi[0])
               + (outside ? ", beyond the periodic range" : ", leaving a gap of more than a spacing in the periodic range")
-              + " (" + std::to_string(min) + " " + std::to_string(max) + "): expected the range the"
+              + " (" + std::to_string(periodMin) + " " + std::to_string(periodMax) + "): expected the range the"
                 " particles fill",
                 halo_.periodicWhere(d)
             );
@@ -258,7 +258,7 @@ bool BoundaryConditions::isWall(int g) const
     return true;
 }
 
-bool BoundaryConditions::lists(int g) const
+bool BoundaryConditions::listsGroup(int g) const
 {
     return std::any_of(motions_.begin(), motions_.end(), [g](const BoundaryMotion& m) { return m.group() == g; });
 }

@@ -71,7 +71,7 @@ public:
     bool isWall(int g) const;
 
     //- True if boundaryProperties lists group g.
-    bool lists(int g) const;
+    bool listsGroup(int g) const;
 
 private:
     //- Set the domain box to the initial particles' box grown by half its size.

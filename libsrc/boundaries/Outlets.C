@@ -35,17 +35,17 @@ scalar Outlets::Box::distance(const Vector& x) const
     return (min - x).cwiseMax(x - max).cwiseMax(Vector::Zero()).norm();
 }
 
-void Outlets::checkWithin(const Vector& lo, const Vector& hi) const
+void Outlets::checkOverlaps(const Vector& domainMin, const Vector& domainMax) const
 {
     const char* axes = "xyz";
     for (const Box& b : boxes_)
     {
         for (int d = 0; d < dim; ++d)
         {
-            if (b.max[d] > lo[d] && b.min[d] < hi[d]) continue;
+            if (b.max[d] > domainMin[d] && b.min[d] < domainMax[d]) continue;
             std::ostringstream text;
             text << "outlet '" << b.name << "' lies outside the domain: along " << axes[d] << " it spans "
-                 << b.min[d] << " to " << b.max[d] << " m, the domain " << lo[d] << " to " << hi[d]
+                 << b.min[d] << " to " << b.max[d] << " m, the domain " << domainMin[d] << " to " << domainMax[d]
                  << " m, so material would leave the domain before it reached the outlet;"
                     " expected a box that overlaps the domain (or a domain that holds it)";
             throw FatalError(text.str(), b.where);

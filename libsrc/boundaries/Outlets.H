@@ -36,9 +36,9 @@ public:
     //- The number of outlet boxes.
     size_t boxCount() const { return boxes_.size(); }
 
-    //- Refuse a box that lies wholly outside the domain box [lo, hi] (a periodic axis
-    //- spans everything), naming its entry: material would leave the domain before it reached it.
-    void checkWithin(const Vector& lo, const Vector& hi) const;
+    //- Refuse a box that does not overlap the domain box [domainMin, domainMax], naming
+    //- its entry: material would leave the domain before it reached it.
+    void checkOverlaps(const Vector& domainMin, const Vector& domainMax) const;
 
     //- Refuse a box within reach (the kernel's support) of a wall particle or
     //- with material inside it, naming its entry (collective over the ranks).

@@ -36,9 +36,6 @@ public:
         const SurfaceSampleSettings& settings
     );
 
-    //- The written time's name.
-    const std::string& name() const { return name_; }
-
     //- Write failureLine.dat and, with gnuplot, particles_<time>.png; print what was written.
     void write
     (

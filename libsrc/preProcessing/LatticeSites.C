@@ -6,7 +6,7 @@
 namespace gsph
 {
 
-namespace lattice
+namespace latticeSites
 {
 
 int sites(scalar lo, scalar hi, scalar dx)
@@ -46,6 +46,6 @@ void forEachSite
     }
 }
 
-} // namespace lattice
+} // namespace latticeSitesSites
 
 } // namespace gsph

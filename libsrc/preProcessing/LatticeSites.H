@@ -1,6 +1,7 @@
 #pragma once
 // The sites of particleGen's square lattice: lo + (index + 1/2) dx in a box
-// [lo, hi), and the whole number of particles that fills a box exactly.
+// [lo, hi), the whole number of particles that fills a box exactly, and the
+// lattice's vertical axis.
 
 #include "preProcessing/AxisBox.H"
 
@@ -10,8 +11,11 @@
 namespace gsph
 {
 
-namespace lattice
+namespace latticeSites
 {
+
+//- The vertical axis, the last (gravity acts along its negative direction in the lattice frame).
+inline constexpr int vertical = dim - 1;
 
 //- Number of lattice sites of spacing dx in [lo, hi).
 int sites(scalar lo, scalar hi, scalar dx);
@@ -29,6 +33,6 @@ void forEachSite
     const std::function<void(const Vector&, const std::array<int, dim>&)>& visit
 );
 
-} // namespace lattice
+} // namespace latticeSites
 
 } // namespace gsph

@@ -2,7 +2,7 @@
 
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
-#include "preProcessing/TankFaces.H"
+#include "preProcessing/LatticeSites.H"
 
 #include <cmath>
 
@@ -26,7 +26,7 @@ MaterialBlock MaterialBlock::read(const Dictionary& dict, const std::string& nam
         throw FatalError("a cylinder is a 3-D block; in 2-D use a box", dict.where("shape"));
     }
     dict.checkKeys({"shape", "centre", "radius", "height", "velocity"});
-    constexpr int vertical = TankFaces::vertical;
+    constexpr int vertical = latticeSites::vertical;
     block.centre = dict.get<Vector>("centre");
     block.radius = dict.getBounded<double>("radius", 1e-9, 1e6);
     const scalar height = dict.getBounded<double>("height", 1e-9, 1e6);
@@ -43,7 +43,7 @@ void MaterialBlock::fitInto(const AxisBox& tank, const Dictionary& dict)
     {
         return;
     }
-    constexpr int vertical = TankFaces::vertical;
+    constexpr int vertical = latticeSites::vertical;
     bool cutThroughAxis = cylinder && centre[vertical] >= tank.min[vertical] - 1e-12
         && box.max[vertical] <= tank.max[vertical] + 1e-12;
     for (int d = 0; d < dim && cutThroughAxis; ++d)
@@ -69,7 +69,7 @@ void MaterialBlock::fitInto(const AxisBox& tank, const Dictionary& dict)
 scalar MaterialBlock::axisDistance(const Vector& x) const
 {
     Vector d = x - centre;
-    d[TankFaces::vertical] = 0;
+    d[latticeSites::vertical] = 0;
     return d.norm();
 }
 
@@ -81,7 +81,7 @@ bool MaterialBlock::contains(const Vector& x) const
 bool MaterialBlock::covers(const Vector& x, scalar margin) const
 {
     if (cylinder) return axisDistance(x) <= radius + margin;
-    for (int d = 0; d < TankFaces::vertical; ++d)
+    for (int d = 0; d < latticeSites::vertical; ++d)
     {
         if (x[d] < box.min[d] - margin || x[d] > box.max[d] + margin) return false;
     }
@@ -90,7 +90,7 @@ bool MaterialBlock::covers(const Vector& x, scalar margin) const
 
 scalar MaterialBlock::height() const
 {
-    return box.max[TankFaces::vertical] - box.min[TankFaces::vertical];
+    return box.max[latticeSites::vertical] - box.min[latticeSites::vertical];
 }
 
 } // namespace gsph

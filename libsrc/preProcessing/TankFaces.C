@@ -1,5 +1,7 @@
 #include "preProcessing/TankFaces.H"
 
+#include "preProcessing/LatticeSites.H"
+
 #include <algorithm>
 #include <array>
 
@@ -21,7 +23,7 @@ const std::array<std::pair<std::string, std::string>, 3> faceNames
 
 const std::pair<std::string, std::string>& TankFaces::of(int d)
 {
-    return faceNames[d == vertical ? 2 : d];
+    return faceNames[d == latticeSites::vertical ? 2 : d];
 }
 
 std::vector<std::string> TankFaces::all()

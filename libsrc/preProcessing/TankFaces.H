@@ -16,9 +16,6 @@ namespace gsph
 class TankFaces
 {
 public:
-    //- The vertical axis (gravity acts along its negative direction in the lattice frame).
-    static constexpr int vertical = dim - 1;
-
     //- The (low, high) face names of axis d.
     static const std::pair<std::string, std::string>& of(int d);
 

@@ -10,7 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
-#include <utility>
+#include <array>
+#include <tuple>
 
 namespace gsph
 {
@@ -92,7 +93,9 @@ void checkParticleRecord
     long startIndex
 )
 {
-    if (startIndex != 0) return;
+    const Communicator& comm = Communicator::world();
+    // Every rank alike: the step is the whole run's, not one part's.
+    if (comm.max(startIndex) != 0) return;
     const int gateGroup = particleProps.getOrDefault<int>("gateGroup", 0);
     long nMaterial = 0, nBoundary = 0, nGate = 0;
     for (size_t i = 0; i < particles.nReal(); ++i)
@@ -102,24 +105,28 @@ void checkParticleRecord
         if (particles.type[i] == boundary && gateGroup > 0 && particles.group[i] == gateGroup) ++nGate;
     }
     // Over every rank of a decomposed run.
-    const Communicator& comm = Communicator::world();
     nMaterial = comm.sum(nMaterial);
     nBoundary = comm.sum(nBoundary);
     nGate = comm.sum(nGate);
-    for (const auto& [key, count] : {std::make_pair("nMaterial", nMaterial), std::make_pair("nBoundary", nBoundary)})
+    const std::array<std::tuple<const char*, const char*, long>, 2> records
+    {{
+        {"nMaterial", "material", nMaterial},
+        {"nBoundary", "boundary", nBoundary}
+    }};
+    for (const auto& [key, kind, count] : records)
     {
         if (particleProps.found(key) && particleProps.get<long>(key) != count)
         {
             throw FatalError
             (
-                "the start time holds " + std::to_string(count) + (key == std::string("nMaterial") ? " material" : " boundary")
+                "the start time holds " + std::to_string(count) + " " + kind
               + " particles, not the " + particleProps.get<std::string>(key) + " that particleGen recorded"
                 " (it writes both: run it again, with -overwrite, or mend the record)",
                 particleProps.where(key)
             );
         }
     }
-    if (nGate > 0 && !boundaries.lists(gateGroup) && comm.master())
+    if (nGate > 0 && !boundaries.listsGroup(gateGroup) && comm.master())
     {
         std::cout << "Note: the gate's group " << gateGroup << " (gateGroup of " << particleProps.fileName()
                   << ") has no boundary in boundaryProperties: the gate stays, a fixed wall\n\n";

@@ -1,7 +1,8 @@
 // The outlets (Outlets): the material particles inside a box are removed and
 // their mass and number kept, wall particles in it and material outside it
 // stay, what has left survives a restart through the run's state, and a box
-// within the kernel's reach of a wall or over material at the start is refused.
+// within the kernel's reach of a wall, over material at the start or outside
+// the domain is refused.
 
 #include "boundaries/Outlets.H"
 #include "core/FatalError.H"
@@ -163,6 +164,28 @@ TEST(Outlets, ABoxOverMaterialAtTheStartIsRefused)
     const std::string error = clearance(out, single(at(0, -0.041), gsph::material), 0.001);
     EXPECT_NE(error.find("outlet 'bin'"), std::string::npos) << error;
     EXPECT_NE(error.find("1 particle of material"), std::string::npos) << error;
+}
+
+TEST(Outlets, ABoxOutsideTheDomainIsRefusedAndOneOverlappingItKept)
+{
+    // The bin spans the vertical from -1 to -0.04 (and x from -1 to 1).
+    const gsph::Outlets out = outlets(boxes(false));
+    EXPECT_NO_THROW(out.checkOverlaps(at(-0.5, -0.5), at(0.5, 0.5)));
+    try
+    {
+        out.checkOverlaps(at(-0.5, 0), at(0.5, 1));
+        ADD_FAILURE() << "a bin below the domain was accepted";
+    }
+    catch (const gsph::FatalError& e)
+    {
+        const std::string error = e.what();
+        const std::string vertical = dim == 2 ? "y" : "z";
+        EXPECT_NE(error.find("outlet 'bin' lies outside the domain: along " + vertical), std::string::npos) << error;
+        EXPECT_NE(error.find("boundaryProperties"), std::string::npos) << error;
+    }
+    // Touching the domain's face is not overlapping it.
+    EXPECT_THROW(out.checkOverlaps(at(-0.5, -0.04), at(0.5, 1)), gsph::FatalError);
+    EXPECT_THROW(out.checkOverlaps(at(1, -0.5), at(2, 0.5)), gsph::FatalError);
 }
 
 } // namespace outletsTest

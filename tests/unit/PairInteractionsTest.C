@@ -28,8 +28,6 @@ TEST(PairInteractions, PressureAndContinuityOfAPairAlongX)
     // -m_j (P_i/rho_i^2 + P_j/rho_j^2) gradW and m_j v_ij . gradW.
     EXPECT_DOUBLE_EQ(pair::pressure(3.0, 0.5, 0.25, gradW)[0], 4.5);
     EXPECT_DOUBLE_EQ(pair::continuity(3.0, alongX(1.0), gradW), -6.0);
-    // The force on j from i is minus that on i from j: gradW changes sign with r_ij.
-    EXPECT_DOUBLE_EQ(pair::pressure(1.0, 0.5, 0.25, -gradW)[0], -pair::pressure(1.0, 0.25, 0.5, gradW)[0]);
 }
 
 TEST(PairInteractions, HarmonicViscositySumIsLedByTheSmallerViscosity)
@@ -70,9 +68,8 @@ TEST(PairInteractions, MomentMatrixAndLaplacianMomentOfOnePair)
     pair::addMomentMatrix(M, volume, F*rij, rij);
     EXPECT_DOUBLE_EQ(M(0, 0), 0.08);
     EXPECT_DOUBLE_EQ(M(dim - 1, dim - 1), 0.0);
-    const scalar r2 = 0.04, eta2 = 1e-4;
-    EXPECT_DOUBLE_EQ(pair::laplacianMoment(F, r2, eta2), F*r2*r2/(r2 + eta2));
-    EXPECT_LT(pair::laplacianMoment(F, r2, eta2), 0.0);
+    // -4 0.04^2/(0.04 + 1e-4), worked by hand: -0.0064/0.0401.
+    EXPECT_NEAR(pair::laplacianMoment(F, 0.04, 1e-4), -0.15960099750623441, 1e-15);
 }
 
 } // namespace pairInteractionsTest

@@ -84,6 +84,39 @@ TEST(ParticleGeneration, blockOutsideTheTankIsRefusedAndOneInsideKept)
     expectError([&] { refused.fitInto(tank, outside); }, {"block 'column' is not inside the tank", "max"});
 }
 
+TEST(ParticleGeneration, cylinderMayBeCutOnlyByTankFacesThroughItsAxis)
+{
+    if constexpr (dim == 3)
+    {
+        const Dictionary tankDict = Dictionary::readString("min (0 0 0);\nmax (1 1 1);\n", "particleGenDict");
+        const AxisBox tank = AxisBox::read(tankDict);
+        // A quarter column: its axis on the edge x = y = 0, cut by the faces x = 0 and y = 0.
+        const Dictionary quarter = Dictionary::readString
+        (
+            "shape cylinder;\ncentre (0 0 0);\nradius 0.2;\nheight 0.4;\n", "particleGenDict"
+        );
+        MaterialBlock kept = MaterialBlock::read(quarter, "column");
+        kept.fitInto(tank, quarter);
+        EXPECT_TRUE(kept.box.min.isApprox(Vector::Zero()));
+        EXPECT_DOUBLE_EQ(kept.box.max[0], 0.2);
+        EXPECT_DOUBLE_EQ(kept.height(), 0.4);
+        EXPECT_TRUE(kept.contains(Vector(0.1, 0.1, 0.1)));
+        EXPECT_FALSE(kept.contains(Vector(0.15, 0.15, 0.1)));
+        // Off its axis: cut by x = 0 a tenth of a radius from the axis.
+        const Dictionary offAxis = Dictionary::readString
+        (
+            "shape cylinder;\ncentre (0.02 0.5 0);\nradius 0.2;\nheight 0.4;\n", "particleGenDict"
+        );
+        MaterialBlock refused = MaterialBlock::read(offAxis, "column");
+        expectError([&] { refused.fitInto(tank, offAxis); }, {"only by a tank face through its axis", "centre"});
+    }
+    else
+    {
+        const Dictionary cylinder = Dictionary::readString("shape cylinder;\n", "particleGenDict");
+        expectError([&] { MaterialBlock::read(cylinder, "column"); }, {"a cylinder is a 3-D block", "shape"});
+    }
+}
+
 TEST(ParticleGeneration, blockCoversWhatLiesOverItWithinItsMargin)
 {
     const Dictionary dict = Dictionary::readString
@@ -100,23 +133,23 @@ TEST(ParticleGeneration, latticeSitesFillABoxAtHalfASpacingFromItsFaces)
 {
     int count = 0;
     Vector first = Vector::Constant(-1);
-    lattice::forEachSite(Vector::Zero(), Vector::Constant(1.0), 0.25, [&](const Vector& x, const std::array<int, dim>&)
+    latticeSites::forEachSite(Vector::Zero(), Vector::Constant(1.0), 0.25, [&](const Vector& x, const std::array<int, dim>&)
     {
         if (count++ == 0) first = x;
     });
     EXPECT_EQ(count, static_cast<int>(std::pow(4, dim)));
     EXPECT_TRUE(first.isApprox(Vector::Constant(0.125)));
-    EXPECT_EQ(lattice::sites(0, 1.0, 0.3), 3);
+    EXPECT_EQ(latticeSites::sites(0, 1.0, 0.3), 3);
 }
 
 TEST(ParticleGeneration, fittedCountsRoundTheBoxToWholeParticles)
 {
     AxisBox box;
     box.max = Vector::Constant(0.053);
-    const Vector counts = lattice::fittedCounts(box, 0.004);
+    const Vector counts = latticeSites::fittedCounts(box, 0.004);
     EXPECT_DOUBLE_EQ(counts[0], 13.0);
     box.max[0] = 0.001;
-    EXPECT_DOUBLE_EQ(lattice::fittedCounts(box, 0.004)[0], 1.0);
+    EXPECT_DOUBLE_EQ(latticeSites::fittedCounts(box, 0.004)[0], 1.0);
 }
 
 TEST(ParticleGeneration, openingsRefuseThePlugGroupOfAWall)
@@ -135,7 +168,7 @@ TEST(ParticleGeneration, openingsRefuseThePlugGroupOfAWall)
 TEST(ParticleGeneration, tankFacesNameEachAxisAndTheVerticalLast)
 {
     EXPECT_EQ(TankFaces::of(0).first, "left");
-    EXPECT_EQ(TankFaces::of(TankFaces::vertical).first, "bottom");
+    EXPECT_EQ(TankFaces::of(latticeSites::vertical).first, "bottom");
     EXPECT_EQ(TankFaces::all().size(), static_cast<size_t>(2*dim));
     EXPECT_NE(TankFaces::list().find("top"), std::string::npos);
 }

@@ -53,7 +53,6 @@
 #include "postProcessing/SurfaceSection.H"
 
 #include <algorithm>
-#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>

@@ -26,6 +26,7 @@
 #include "preProcessing/WallOpening.H"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -39,7 +40,7 @@ namespace
 {
 
 //- The vertical axis (gravity acts along its negative direction in the lattice frame).
-constexpr int vertical = TankFaces::vertical;
+constexpr int vertical = latticeSites::vertical;
 
 //- Check that the tank holds a lattice of spacing dx with its wall layers:
 //- more than a spacing across, and sites an int can number; error at spacing otherwise.
@@ -143,10 +144,10 @@ scalar addMaterial
         // A fitted box holds a whole number of particles along each axis:
         // the sites of a unit lattice of that many, scaled to the box.
         const bool fitted = fitBoxes && !b.cylinder;
-        const Vector counts = fitted ? lattice::fittedCounts(b.box, dx) : Vector::Zero();
+        const Vector counts = fitted ? latticeSites::fittedCounts(b.box, dx) : Vector::Zero();
         const Vector spacing = fitted ? Vector(b.box.extent().cwiseQuotient(counts)) : Vector::Constant(dx);
         const scalar volume = fitted ? spacing.prod() : cellVolume;
-        lattice::forEachSite(fitted ? Vector::Zero() : lo, fitted ? counts : hi, fitted ? 1 : dx,
+        latticeSites::forEachSite(fitted ? Vector::Zero() : lo, fitted ? counts : hi, fitted ? 1 : dx,
             [&](const Vector& site, const std::array<int, dim>& index)
         {
             Vector x = fitted ? Vector(b.box.min + site.cwiseProduct(spacing)) : site;
@@ -182,7 +183,7 @@ void addWalls
     }
     // The wall sites each opening cuts, to refuse an opening that cuts none.
     std::vector<long> cut(openings.size(), 0);
-    lattice::forEachSite(wallMin, wallMax, dx, [&](const Vector& x, const std::array<int, dim>&)
+    latticeSites::forEachSite(wallMin, wallMax, dx, [&](const Vector& x, const std::array<int, dim>&)
     {
         for (int d = 0; d < dim; ++d)
         {
@@ -270,7 +271,7 @@ int addGate
         }
     }
     const scalar cellVolume = std::pow(dx, dim);
-    lattice::forEachSite(lo, hi, dx, [&](const Vector& x, const std::array<int, dim>&)
+    latticeSites::forEachSite(lo, hi, dx, [&](const Vector& x, const std::array<int, dim>&)
     {
         build.add(x, Vector::Zero(), boundary, gateGroup, cellVolume);
     });
