@@ -5,6 +5,7 @@
 #include "ExpectError.H"
 #include "io/Dictionary.H"
 #include "preProcessing/AxisBox.H"
+#include "preProcessing/LatticeSettings.H"
 #include "preProcessing/LatticeSites.H"
 #include "preProcessing/MaterialBlock.H"
 #include "preProcessing/ParticleBuilder.H"
@@ -127,6 +128,20 @@ TEST(ParticleGeneration, blockCoversWhatLiesOverItWithinItsMargin)
     EXPECT_TRUE(block.covers(point(0.25, 0.25, 2.0), 0));
     EXPECT_FALSE(block.covers(point(0.6, 0.25, 0.25), 0.05));
     EXPECT_TRUE(block.covers(point(0.54, 0.25, 0.25), 0.05));
+}
+
+TEST(ParticleGeneration, latticeSettingsReadTheirDefaultsAndRefuseAnUnknownLattice)
+{
+    const LatticeSettings lattice = LatticeSettings::read(Dictionary::readString("spacing 0.5;\n", "particleGenDict"));
+    EXPECT_DOUBLE_EQ(lattice.spacing, 0.5);
+    EXPECT_FALSE(lattice.staggered);
+    EXPECT_FALSE(lattice.fitBoxes);
+    EXPECT_EQ(lattice.wallLayers, 3);
+    EXPECT_DOUBLE_EQ(lattice.cellVolume(), std::pow(0.5, dim));
+    const Dictionary hexagonal = Dictionary::readString("spacing 0.5;\nlattice hexagonal;\n", "particleGenDict");
+    expectError([&] { LatticeSettings::read(hexagonal); }, {"hexagonal", "square", "staggered", "lattice"});
+    const Dictionary thin = Dictionary::readString("spacing 0.5;\nwallLayers 0;\n", "particleGenDict");
+    expectError([&] { LatticeSettings::read(thin); }, {"wallLayers"});
 }
 
 TEST(ParticleGeneration, latticeSitesFillABoxAtHalfASpacingFromItsFaces)

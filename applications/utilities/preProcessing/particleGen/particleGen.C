@@ -19,6 +19,7 @@
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 #include "preProcessing/AxisBox.H"
+#include "preProcessing/LatticeSettings.H"
 #include "preProcessing/LatticeSites.H"
 #include "preProcessing/MaterialBlock.H"
 #include "preProcessing/ParticleBuilder.H"
@@ -42,10 +43,12 @@ namespace
 //- The vertical axis (gravity acts along its negative direction in the lattice frame).
 constexpr int vertical = latticeSites::vertical;
 
-//- Check that the tank holds a lattice of spacing dx with its wall layers:
-//- more than a spacing across, and sites an int can number; error at spacing otherwise.
-void checkSpacing(const Dictionary& dict, const AxisBox& tank, scalar dx, int layers)
+//- Check that the tank holds the lattice with its wall layers: more than a
+//- spacing across, and sites an int can number; error at spacing otherwise.
+void checkSpacing(const Dictionary& dict, const AxisBox& tank, const LatticeSettings& lattice)
 {
+    const scalar dx = lattice.spacing;
+    const int layers = lattice.wallLayers;
     const Vector extent = tank.extent();
     double sites = 1;
     for (int d = 0; d < dim; ++d) sites *= extent[d]/dx + 2*layers + 1;
@@ -126,12 +129,10 @@ scalar addMaterial
     ParticleBuilder& build,
     const std::vector<MaterialBlock>& blocks,
     const AxisBox& tank,
-    scalar dx,
-    bool staggered,
-    bool fitBoxes
+    const LatticeSettings& lattice
 )
 {
-    const scalar cellVolume = std::pow(dx, dim);
+    const scalar dx = lattice.spacing;
     scalar columnVolume = 0;
     for (const auto& b : blocks)
     {
@@ -143,15 +144,15 @@ scalar addMaterial
         }
         // A fitted box holds a whole number of particles along each axis:
         // the sites of a unit lattice of that many, scaled to the box.
-        const bool fitted = fitBoxes && !b.cylinder;
+        const bool fitted = lattice.fitBoxes && !b.cylinder;
         const Vector counts = fitted ? latticeSites::fittedCounts(b.box, dx) : Vector::Zero();
         const Vector spacing = fitted ? Vector(b.box.extent().cwiseQuotient(counts)) : Vector::Constant(dx);
-        const scalar volume = fitted ? spacing.prod() : cellVolume;
+        const scalar volume = fitted ? spacing.prod() : lattice.cellVolume();
         latticeSites::forEachSite(fitted ? Vector::Zero() : lo, fitted ? counts : hi, fitted ? 1 : dx,
             [&](const Vector& site, const std::array<int, dim>& index)
         {
             Vector x = fitted ? Vector(b.box.min + site.cwiseProduct(spacing)) : site;
-            if (staggered && index[vertical] % 2) x[0] += 0.5*spacing[0];
+            if (lattice.staggered && index[vertical] % 2) x[0] += 0.5*spacing[0];
             if (b.contains(x)) build.add(x, b.velocity, material, 0, volume);
         });
         if (&b == &blocks.front()) columnVolume = build.set().nReal()*volume;
@@ -159,7 +160,7 @@ scalar addMaterial
     return columnVolume;
 }
 
-//- Add the walls: the sites of the tank grown by layers rows on each walled face that
+//- Add the walls: the sites of the tank grown by wallLayers rows on each walled face that
 //- lie outside the tank, so that edges and corners are filled. A site beyond several
 //- faces joins the group of the first of them; a site in an opening is left out or
 //- joins its plug. Error for an opening that cuts no wall.
@@ -170,11 +171,12 @@ void addWalls
     const std::vector<std::string>& walls,
     const std::map<std::string, int>& wallGroup,
     const std::vector<WallOpening>& openings,
-    int layers,
-    scalar dx
+    const LatticeSettings& lattice
 )
 {
-    const scalar cellVolume = std::pow(dx, dim);
+    const scalar dx = lattice.spacing;
+    const scalar cellVolume = lattice.cellVolume();
+    const int layers = lattice.wallLayers;
     Vector wallMin = tank.min, wallMax = tank.max;
     for (int d = 0; d < dim; ++d)
     {
@@ -222,15 +224,15 @@ int addGate
     const AxisBox& tank,
     const std::map<std::string, int>& wallGroup,
     const std::vector<WallOpening>& openings,
-    int layers,
-    scalar dx
+    const LatticeSettings& lattice
 )
 {
     if (!dict.found("gate")) return 0;
+    const scalar dx = lattice.spacing;
     const Dictionary& gate = dict.subDict("gate");
     gate.checkKeys({"x", "layers", "top", "group"});
     const scalar gx = gate.getBounded<double>("x", tank.min[0], tank.max[0]);
-    const int gateLayers = gate.getOrDefaultBounded<int>("layers", layers, 1, 20);
+    const int gateLayers = gate.getOrDefaultBounded<int>("layers", lattice.wallLayers, 1, 20);
     const scalar top = gate.getOrDefaultBounded<double>("top", tank.max[vertical], tank.min[vertical] + dx, 1e6);
     const int gateGroup = gate.getOrDefaultBounded<int>("group", 2, 2, 1000000);
     const std::string groupWhere = gate.where(gate.found("group") ? "group" : "x");
@@ -270,10 +272,9 @@ int addGate
             );
         }
     }
-    const scalar cellVolume = std::pow(dx, dim);
     latticeSites::forEachSite(lo, hi, dx, [&](const Vector& x, const std::array<int, dim>&)
     {
-        build.add(x, Vector::Zero(), boundary, gateGroup, cellVolume);
+        build.add(x, Vector::Zero(), boundary, gateGroup, lattice.cellVolume());
     });
     return gateGroup;
 }
@@ -286,14 +287,13 @@ void setHydrostaticState
     const std::vector<MaterialBlock>& blocks,
     const TaitEquationOfState& eos,
     scalar gNormal,
-    int layers,
-    scalar dx
+    const LatticeSettings& lattice
 )
 {
     ParticleSet& p = build.set();
     for (size_t i = 0; i < p.nReal(); ++i)
     {
-        const scalar margin = p.type[i] == boundary ? (layers + 1)*dx : 0;
+        const scalar margin = p.type[i] == boundary ? (lattice.wallLayers + 1)*lattice.spacing : 0;
         scalar top = -1e300;
         for (const auto& b : blocks)
         {
@@ -374,31 +374,28 @@ int main(int argc, char** argv)
             const Vector g = physical.get<Vector>("g");
             const scalar gMag = g.norm();
 
-            const scalar dx = dict.getBounded<double>("spacing", 1e-7, 10.0);
-            const bool staggered = dict.getChoiceOrDefault("lattice", std::string("square"), {"square", "staggered"}) == "staggered";
-            // Whether each box's lattice is stretched to fill it exactly (its volume and mass as given).
-            const bool fitBoxes = dict.getOrDefault<bool>("fitBoxes", false);
-            const int layers = dict.getOrDefaultBounded<int>("wallLayers", 3, 1, 20);
+            const LatticeSettings lattice = LatticeSettings::read(dict);
+            const scalar dx = lattice.spacing;
             const AxisBox tank = AxisBox::read(dict.subDict("tank"));
             dict.subDict("tank").checkKeys({"min", "max"});
-            checkSpacing(dict, tank, dx, layers);
+            checkSpacing(dict, tank, lattice);
             const std::vector<std::string> walls = readWalls(dict);
             const std::map<std::string, int> wallGroup = readWallGroups(dict, walls);
             const std::vector<MaterialBlock> blocks = readBlocks(dict, tank);
 
             ParticleBuilder build;
-            const scalar columnVolume = addMaterial(build, blocks, tank, dx, staggered, fitBoxes);
+            const scalar columnVolume = addMaterial(build, blocks, tank, lattice);
             const size_t nMaterial = build.set().nReal();
             const std::vector<WallOpening> openings = WallOpening::readAll(dict, wallGroup);
-            addWalls(build, tank, walls, wallGroup, openings, layers, dx);
-            const int gateGroup = addGate(build, dict, tank, wallGroup, openings, layers, dx);
+            addWalls(build, tank, walls, wallGroup, openings, lattice);
+            const int gateGroup = addGate(build, dict, tank, wallGroup, openings, lattice);
             ParticleSet& p = build.set();
             if (p.nMaterial() == 0)
             {
                 throw FatalError("no material particle: no lattice site of the spacing lies in the blocks", dict.where("blocks"));
             }
             // The weight acts along the last axis, downwards, in the lattice frame.
-            setHydrostaticState(build, blocks, eos, -g[vertical], layers, dx);
+            setHydrostaticState(build, blocks, eos, -g[vertical], lattice);
             checkInitialTime(caseDir, app.options().count("overwrite"));
 
             // Summary of the case.
@@ -434,7 +431,7 @@ int main(int argc, char** argv)
             {
                 const scalar filled = columnVolume/column.boxVolume();
                 std::cout << "    particles' volume: " << 100*filled << " % of the box's"
-                          << (fitBoxes ? " (fitBoxes)" : filled < 1 - 1e-9 ? " (fitBoxes yes fills it)" : "") << "\n";
+                          << (lattice.fitBoxes ? " (fitBoxes)" : filled < 1 - 1e-9 ? " (fitBoxes yes fills it)" : "") << "\n";
             }
             std::cout << "Numerics\n"
                       << "    recommended c0   : " << 10*speed << " m/s (10 sqrt(2 g h0)); set "
