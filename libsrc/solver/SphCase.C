@@ -8,9 +8,11 @@
 #include "particles/ParticleType.H"
 
 #include <algorithm>
-#include <cmath>
-#include <iostream>
 #include <array>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
 #include <tuple>
 
 namespace gsph
@@ -81,9 +83,9 @@ void checkSpacing(const ParticleSet& particles, scalar spacing, const Dictionary
     }
 }
 
-//- At the first step, error naming particleProperties' nMaterial or nBoundary unless the
-//- start time's particles (over every rank) are as many as that record says (particleGen
-//- writes both; rsmCompare's table reads them). A gate the record names (gateGroup) that
+//- At the first step, error naming particleProperties' nMaterial, nBoundary or materialMass
+//- unless the start time's particles (over every rank) are as many and as heavy as that
+//- record says (particleGen writes both; rsmCompare's table reads the counts). A gate the record names (gateGroup) that
 //- boundaryProperties does not list gets a note: it stays where it is, a fixed wall.
 void checkParticleRecord
 (
@@ -124,6 +126,20 @@ void checkParticleRecord
                 " (it writes both: run it again, with -overwrite, or mend the record)",
                 particleProps.where(key)
             );
+        }
+    }
+    // The record has 17 digits; a decomposed run sums in another order.
+    const double mass = comm.sum(static_cast<double>(particles.materialMass()));
+    if (particleProps.found("materialMass"))
+    {
+        const double recorded = particleProps.get<double>("materialMass");
+        if (!(std::abs(mass - recorded) <= 1e-9*std::abs(recorded)))
+        {
+            std::ostringstream text;
+            text << std::setprecision(9) << "the start time's material has a mass of " << mass
+                 << ", not the " << recorded << " that particleGen recorded"
+                    " (it writes both: run it again, with -overwrite, or mend the record)";
+            throw FatalError(text.str(), particleProps.where("materialMass"));
         }
     }
     if (nGate > 0 && !boundaries.listsGroup(gateGroup) && comm.master())

@@ -640,6 +640,9 @@ def defects():
     add(Defect("particleProperties: nBoundary not the particles'", S,
                lambda c: set_value(c, PPROPS, "nBoundary", "7"), PPROPS, "nBoundary",
                ["boundary particles, not the 7 that particleGen recorded"]))
+    add(Defect("particleProperties: materialMass not the particles'", S,
+               lambda c: set_value(c, PPROPS, "materialMass", "12.5"), PPROPS, "materialMass",
+               ["not the 12.5 that particleGen recorded"]))
     add(Defect("boundaryProperties: a periodic range twice the particles'", S,
                lambda c: (append(c, BOUND, "\nperiodic\n{\n    x (-0.4 0.45);\n}\n"), entry_line(c, BOUND, "x"))[1],
                BOUND, "periodic/x", ["gap"]))
