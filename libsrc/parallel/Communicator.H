@@ -4,6 +4,8 @@
 // otherwise. Every reduction here is collective in a parallel run: all ranks
 // call it, in the same order; in a serial run each returns its argument.
 
+#include "core/FatalError.H"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -75,6 +77,25 @@ public:
     //- (empty if none) and where it happened; if any rank failed, every rank
     //- throws the lowest failing rank's error (a CollectiveError).
     void throwIfAnyFailed(const std::string& reason, const std::string& where) const;
+
+    //- Run check on every rank together: if it throws a FatalError on any, every
+    //- rank throws that error, so no rank is left waiting in a collective call.
+    template<class Check>
+    void onEveryRank(const Check& check) const
+    {
+        std::string reason;
+        std::string where;
+        try
+        {
+            check();
+        }
+        catch (const FatalError& e)
+        {
+            reason = e.reason();
+            where = e.where();
+        }
+        throwIfAnyFailed(reason, where);
+    }
 
     //- Exchange counts: counts[r] values go to rank r; returns how many come from each rank.
     std::vector<int> exchangeCounts(const std::vector<int>& counts) const;

@@ -5,15 +5,10 @@
 #include "io/TimeName.H"
 #include "parallel/Communicator.H"
 #include "parallel/ProcessorDirectories.H"
-#include "particles/ParticleType.H"
+#include "solver/StartChecks.H"
 
-#include <algorithm>
-#include <array>
-#include <cmath>
-#include <iomanip>
-#include <iostream>
-#include <sstream>
-#include <tuple>
+#include <string>
+#include <vector>
 
 namespace gsph
 {
@@ -51,181 +46,6 @@ std::string startDirectory(const std::filesystem::path& caseDir, const TimeContr
     );
 }
 
-//- Error naming particleProperties' spacing unless the material particles'
-//- mean volume m/rho is that of a lattice cell of the spacing, within a
-//- factor 1.25 on the side (a box filled exactly stretches its lattice by at
-//- most half a spacing; compression changes rho by about 1 %).
-void checkSpacing(const ParticleSet& particles, scalar spacing, const Dictionary& particleProps)
-{
-    double volume = 0;
-    long count = 0;
-    for (size_t i = 0; i < particles.nReal(); ++i)
-    {
-        if (particles.type[i] != material) continue;
-        volume += particles.mass[i]/particles.density[i];
-        ++count;
-    }
-    // Over every rank of a decomposed run.
-    const Communicator& comm = Communicator::world();
-    volume = comm.sum(volume);
-    count = comm.sum(count);
-    if (count == 0) return;
-    const scalar side = std::pow(volume/count, 1.0/dim);
-    if (side > 1.25*spacing || side < spacing/1.25)
-    {
-        throw FatalError
-        (
-            "the particles are not of this spacing: their mean volume m/rho is that of a lattice of spacing "
-          + std::to_string(side) + " m, and the kernel would be sized by " + particleProps.get<std::string>("spacing")
-          + " m (particleGen writes both: run it again, with -overwrite, and remove the later times)",
-            particleProps.where("spacing")
-        );
-    }
-}
-
-//- At the first step, error naming particleProperties' nMaterial, nBoundary or materialMass
-//- unless the start time's particles (over every rank) are as many and as heavy as that
-//- record says (particleGen writes both; rsmCompare's table reads the counts). A gate the record names (gateGroup) that
-//- boundaryProperties does not list gets a note: it stays where it is, a fixed wall.
-void checkParticleRecord
-(
-    const ParticleSet& particles,
-    const Dictionary& particleProps,
-    const BoundaryConditions& boundaries,
-    long startIndex
-)
-{
-    const Communicator& comm = Communicator::world();
-    // Every rank alike: the step is the whole run's, not one part's.
-    if (comm.max(startIndex) != 0) return;
-    const int gateGroup = particleProps.getOrDefault<int>("gateGroup", 0);
-    long nMaterial = 0, nBoundary = 0, nGate = 0;
-    for (size_t i = 0; i < particles.nReal(); ++i)
-    {
-        if (particles.type[i] == material) ++nMaterial;
-        else ++nBoundary;
-        if (particles.type[i] == boundary && gateGroup > 0 && particles.group[i] == gateGroup) ++nGate;
-    }
-    // Over every rank of a decomposed run.
-    nMaterial = comm.sum(nMaterial);
-    nBoundary = comm.sum(nBoundary);
-    nGate = comm.sum(nGate);
-    const std::array<std::tuple<const char*, const char*, long>, 2> records
-    {{
-        {"nMaterial", "material", nMaterial},
-        {"nBoundary", "boundary", nBoundary}
-    }};
-    for (const auto& [key, kind, count] : records)
-    {
-        if (particleProps.found(key) && particleProps.get<long>(key) != count)
-        {
-            throw FatalError
-            (
-                "the start time holds " + std::to_string(count) + " " + kind
-              + " particles, not the " + particleProps.get<std::string>(key) + " that particleGen recorded"
-                " (it writes both: run it again, with -overwrite, or mend the record)",
-                particleProps.where(key)
-            );
-        }
-    }
-    // The record has 17 digits; a decomposed run sums in another order.
-    const double mass = comm.sum(static_cast<double>(particles.materialMass()));
-    if (particleProps.found("materialMass"))
-    {
-        const double recorded = particleProps.get<double>("materialMass");
-        if (!(std::abs(mass - recorded) <= 1e-9*std::abs(recorded)))
-        {
-            std::ostringstream text;
-            text << std::setprecision(9) << "the start time's material has a mass of " << mass
-                 << ", not the " << recorded << " that particleGen recorded"
-                    " (it writes both: run it again, with -overwrite, or mend the record)";
-            throw FatalError(text.str(), particleProps.where("materialMass"));
-        }
-    }
-    if (nGate > 0 && !boundaries.listsGroup(gateGroup) && comm.master())
-    {
-        std::cout << "Note: the gate's group " << gateGroup << " (gateGroup of " << particleProps.fileName()
-                  << ") has no boundary in boundaryProperties: the gate stays, a fixed wall\n\n";
-    }
-}
-
-//- Run check on every rank together: if it fails on any, every rank throws
-//- that error, so no rank is left waiting in a collective call.
-template<class Check>
-void onEveryRank(const Check& check)
-{
-    std::string reason;
-    std::string where;
-    try
-    {
-        check();
-    }
-    catch (const FatalError& e)
-    {
-        reason = e.reason();
-        where = e.where();
-    }
-    Communicator::world().throwIfAnyFailed(reason, where);
-}
-
-//- The carried fields of one model: its name and the fields' names.
-struct CarriedFields
-{
-    //- The model, as the messages name it.
-    std::string model;
-    //- The names of the fields it carries.
-    std::vector<std::string> names;
-};
-
-//- A run writes each model's fields together: error naming the directory if
-//- a time written after step 0 holds some of one model's fields without the
-//- others (the stress treatment's fields with the time scheme's history of
-//- them; the scheme's own fields). A model's fields all absent (a model
-//- changed for the resumed run) start afresh, with a note; initial conditions
-//- (step 0) may give any of them (an initial stress), the rest start afresh.
-void checkCarriedFields
-(
-    const std::vector<std::string>& all,
-    const std::vector<std::string>& schemeOwn,
-    const std::vector<std::string>& missing,
-    long startIndex,
-    const std::filesystem::path& startDir
-)
-{
-    CarriedFields treatment{"stress treatment", {}};
-    CarriedFields scheme{"time scheme", {}};
-    for (const auto& name : all)
-    {
-        const bool own = std::find(schemeOwn.begin(), schemeOwn.end(), name) != schemeOwn.end();
-        (own ? scheme : treatment).names.push_back(name);
-    }
-    for (const CarriedFields& fields : {treatment, scheme})
-    {
-        std::vector<std::string> absent;
-        for (const auto& name : fields.names)
-        {
-            if (std::find(missing.begin(), missing.end(), name) != missing.end()) absent.push_back(name);
-        }
-        if (!absent.empty() && absent.size() < fields.names.size() && startIndex > 0)
-        {
-            throw FatalError
-            (
-                "missing carried field '" + absent.front() + "': the start time holds "
-              + std::to_string(fields.names.size() - absent.size()) + " of the " + std::to_string(fields.names.size())
-              + " fields of the " + fields.model + ", which a run writes together; resumed from here, the run would"
-                " not follow the one that wrote it",
-                FatalError::inDirectory(startDir)
-            );
-        }
-        if (!absent.empty() && startIndex > 0)
-        {
-            std::cout << "Note: the start time holds none of the fields of the " << fields.model << " ("
-                      << absent.front() << " ...); they start afresh, so the run does not follow the one that"
-                      << " wrote it bit for bit\n\n";
-        }
-    }
-}
-
 } // namespace
 
 SphCase SphCase::read(const std::filesystem::path& caseDir)
@@ -243,7 +63,7 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
     std::optional<Dictionary> controlDict;
     scalar wanted = 0;
     bool latest = true;
-    onEveryRank([&]
+    Communicator::world().onEveryRank([&]
     {
         controlDict = readDict(caseDir, "system/controlDict");
         const TimeControl control(*controlDict);
@@ -278,13 +98,13 @@ SphCase SphCase::readDecomposed(const std::filesystem::path& caseDir)
     // This rank's own files first: an error in them must not leave the others
     // waiting in a reduction of the case's setup.
     TimeDirectory start;
-    onEveryRank([&]
+    Communicator::world().onEveryRank([&]
     {
         start = TimeDirectory::read(root/startName);
         ParticleSet::fromFields(start.fields, "time directory '" + (root/startName).string() + "'");
     });
     SphCase c;
-    onEveryRank([&]
+    Communicator::world().onEveryRank([&]
     {
         c = readAt(caseDir, *controlDict, root, startName, std::move(start));
         const auto cuts = c.start.uniform.find("decomposition");
@@ -360,7 +180,7 @@ SphCase SphCase::readAt
     const std::filesystem::path startDir = timeRoot/c.startName;
     c.start = start ? std::move(*start) : TimeDirectory::read(startDir);
     // Written with every time but the initial one, which particleGen may leave without it.
-    onEveryRank([&]
+    Communicator::world().onEveryRank([&]
     {
         if (c.start.time != 0 && !std::filesystem::exists(startDir/"uniform"/"time"))
         {
@@ -372,7 +192,7 @@ SphCase SphCase::readAt
         }
     });
     ParticleSet particles = ParticleSet::fromFields(c.start.fields, "time directory '" + startDir.string() + "'");
-    checkSpacing(particles, spacing, particleProps);
+    startChecks::checkSpacing(particles, spacing, particleProps);
 
     const std::filesystem::path boundaryFile = caseDir/"constant/boundaryProperties";
     const Dictionary boundaryDict = std::filesystem::exists(boundaryFile)
@@ -380,7 +200,7 @@ SphCase SphCase::readAt
     BoundaryConditions boundaries(boundaryDict, particles);
     boundaries.checkGroups(particles, c.start.time, boundaryDict);
     boundaries.checkPeriodicSpan(particles, spacing);
-    checkParticleRecord(particles, particleProps, boundaries, c.start.timeIndex);
+    startChecks::checkParticleRecord(particles, particleProps, boundaries, c.start.timeIndex);
 
     // The side walls of a narrow channel (absent: plane strain).
     const std::filesystem::path sidewallFile = caseDir/"constant/sidewallProperties";
@@ -413,7 +233,7 @@ SphCase SphCase::readAt
     ParticleSet& p = c.system->particles();
     c.integrator->initialise(p);
     std::vector<std::string> missing;
-    onEveryRank([&]
+    Communicator::world().onEveryRank([&]
     {
         for (size_t k = 0; k < p.extraNames.size(); ++k)
         {
@@ -434,7 +254,7 @@ SphCase SphCase::readAt
             }
             p.extra[k] = found->second;
         }
-        checkCarriedFields(p.extraNames, c.integrator->ownFields(), missing, c.start.timeIndex, startDir);
+        startChecks::checkCarriedFields(p.extraNames, c.integrator->ownFields(), missing, c.start.timeIndex, startDir);
     });
     c.integrator->restore(c.start.state, missing.empty());
     if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
