@@ -22,6 +22,16 @@ SectionParticles SectionParticles::read
     const std::string where = "time directory '" + dir.string() + "'";
     const auto& position = FieldData::require(time.fields.vectors, "position", where);
     const auto& type = FieldData::require(time.fields.labels, "type", where);
+    if (motion && !time.fields.labels.count("static") && !time.fields.scalars.count("speed"))
+    {
+        throw FatalError
+        (
+            "a snapshot needs the fields 'static' and 'speed' that the solver writes with each time, "
+            "and this time has neither: initial conditions, which the solver leaves as they were "
+            "written (take snapshots from a time the solver wrote)",
+            where
+        );
+    }
     const std::vector<int>* isStatic = motion ? &FieldData::require(time.fields.labels, "static", where) : nullptr;
     const std::vector<scalar>* speed = motion ? &FieldData::require(time.fields.scalars, "speed", where) : nullptr;
     const std::size_t n = position.size();

@@ -335,9 +335,10 @@ int SolverRun::run()
     std::cout << std::flush;
     checkState();
     checkWalls();
-    // The start's frame of a new VTK series. The initial state gets its derived
-    // fields written beside it; a time a run wrote is left as that run wrote it.
-    if (vtk_ && vtk_->entries().empty()) write(case_.start.timeIndex == 0);
+    // The start's frame of a new VTK series, with the derived fields. The start
+    // time on disk is left as it was written: initial conditions keep the groups
+    // that a boundary removes at the start (a gate), so the case can be run again.
+    if (vtk_ && vtk_->entries().empty()) write(false);
 
     std::string reason = control.finished(t_)
       ? "nothing to run: the start time is already at or past the end of the run (controlDict, endTime)"

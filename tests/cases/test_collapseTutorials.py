@@ -87,13 +87,16 @@ for name, (spacing, l0, h0) in CASES.items():
         with open(rsm_dict, "w") as f:
             f.write(rsm_settings)
         # surfaceSample refuses, before it writes anything: a bin width of no use, a snapshot
-        # the run did not reach, and resampling one time with settings the others lack.
+        # the run did not reach or of the initial conditions (which hold no derived fields),
+        # and resampling one time with settings the others lack.
         sample_dict = os.path.join(case, "system", "surfaceSampleDict")
         with open(sample_dict) as f:
             settings = f.read()
         for label, extra, args, words in (
                 ("binWidth 1e-12", "binWidth 1e-12;\n", (), ("'binWidth'", "1e-12")),
                 ("a snapshot after the run", "snapshotTimes (0.04 5);\n", (), ("'snapshotTimes'", "beyond")),
+                ("a snapshot of the initial conditions", "snapshotTimes (0 0.04);\n", (),
+                 ("initial conditions", "'static'", os.path.join(case, "0"))),
                 ("one time resampled in other bins", "binWidth %g;\n" % (2 * spacing), ("-time", written[-1]),
                  ("other settings", "without -time"))):
             with open(sample_dict, "w") as f:

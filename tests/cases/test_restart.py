@@ -8,7 +8,9 @@ Euler cycle are written with every time.  startFrom startTime with the startTime
 of a written time resumes from that time and again ends bit for bit identical;
 startFrom startTime with a time that was not written is a fatal error, and so
 is a start time whose run state is another time's or missing, or which lacks
-one of the carried fields; a restart never rewrites its start time."""
+one of the carried fields; a restart never rewrites its start time, nor a
+run its initial conditions, so a case whose later times are removed runs again
+alike."""
 
 import filecmp
 import os
@@ -69,6 +71,18 @@ def main():
         check("Starting from time 0:" in out, "the uninterrupted run starts from time 0")
         check(times(full) == ["0", "0.01", "0.02", "0.03", T],
               "the uninterrupted run wrote 0 0.01 0.02 0.03 %s (%s)" % (T, " ".join(times(full))))
+        # The initial conditions are left as particleGen wrote them, the gate
+        # (removed at t = 0) included, so the case runs again from them alike.
+        same_time_directory(os.path.join(base, "0"), os.path.join(full, "0"),
+                            "time 0 after the run and as particleGen wrote it")
+        rerun = copy_case(full, top, "rerun")
+        for name in times(rerun)[1:]:
+            shutil.rmtree(os.path.join(rerun, name))
+        shutil.rmtree(os.path.join(rerun, "VTK"), ignore_errors=True)
+        out = run("granularSPHFoam", rerun)
+        check("Starting from time 0:" in out, "the case run again, its later times removed, starts from time 0")
+        same_time_directory(os.path.join(full, T), os.path.join(rerun, T),
+                            "final time %s of the case run again from its initial conditions" % T)
         fields = os.listdir(os.path.join(full, HALF))
         check("stressXY0" in fields and "velocity0X" in fields,
               "time %s holds the Verlet history of the stress and the velocity (stressXY0, velocity0X)" % HALF)
