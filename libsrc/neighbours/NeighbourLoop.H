@@ -8,6 +8,7 @@
 // same loop walks a wall particle's material partners (WallNeighbourList).
 
 #include "core/Dimension.H"
+#include "neighbours/SliceSchedule.H"
 
 #include <vector>
 
@@ -48,22 +49,27 @@ GSPH_INLINE_PAIRS inline void forEachPair
     }
 }
 
-//- Run body(i) for every particle, slice by slice (CellList::sliceStarts()):
-//- the even slices in parallel, then the odd ones. body(i) may add to
-//- particle i and to any later particle within a cell width: those lie in
-//- the same or the next slice, which no other thread touches in that phase,
-//- and every particle receives its contributions in the same order whatever
-//- the number of threads.
+//- Run body(i) for every particle, slice by slice (SliceSchedule): the even
+//- slices in parallel, then the odd ones, each phase heaviest slice first.
+//- body(i) may add to particle i and to any later particle within a cell
+//- width: those lie in the same or the next slice, which no other thread
+//- touches in that phase, and every particle receives its contributions in
+//- the same order whatever the number of threads.
 template<class Body>
-inline void forEachParticleBySlices(const std::vector<int>& sliceStarts, Body&& body)
+inline void forEachParticleBySlices(const SliceSchedule& schedule, Body&& body)
 {
-    const int nSlices = static_cast<int>(sliceStarts.size()) - 1;
+    const std::vector<int>& starts = schedule.starts();
+    #pragma omp parallel
     for (int phase = 0; phase < 2; ++phase)
     {
-        #pragma omp parallel for schedule(dynamic, 1)
-        for (int s = phase; s < nSlices; s += 2)
+        const std::vector<int>& order = schedule.order(phase);
+        const int n = static_cast<int>(order.size());
+        // The loop's closing barrier ends the phase before the next begins.
+        #pragma omp for schedule(dynamic, 1)
+        for (int k = 0; k < n; ++k)
         {
-            for (int i = sliceStarts[s]; i < sliceStarts[s + 1]; ++i) body(static_cast<size_t>(i));
+            const int s = order[k];
+            for (int i = starts[s]; i < starts[s + 1]; ++i) body(static_cast<size_t>(i));
         }
     }
 }

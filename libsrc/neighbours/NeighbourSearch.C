@@ -35,13 +35,13 @@ void NeighbourSearch::rebuild(ParticleSet& particles, const Halo& halo, Processo
     if (domain) domain->distribute(particles);
     sorter_.build(particles.position, particles.nReal(), cellSize_);
     particles.permute(sorter_.sorted());
-    slices_ = sorter_.sliceStarts();
     if (halo.any() || domain)
     {
         halo.build(particles, cellSize_, domain ? &domain->decomposition() : nullptr);
     }
     cells_.build(particles.position, particles.size(), cellSize_);
     list_.build(cells_, particles.position, particles.nReal(), cellSize_);
+    slices_.build(sorter_.sliceStarts(), list_);
     positionAtBuild_.assign(particles.position.begin(), particles.position.begin() + particles.nReal());
     ++rebuilds_;
 }

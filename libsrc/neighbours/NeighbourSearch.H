@@ -11,6 +11,7 @@
 #include "neighbours/CellList.H"
 #include "neighbours/Halo.H"
 #include "neighbours/NeighbourList.H"
+#include "neighbours/SliceSchedule.H"
 
 #include <vector>
 
@@ -37,8 +38,8 @@ public:
     //- The Verlet lists.
     const NeighbourList& list() const { return list_; }
 
-    //- Where each slice of the cell sort starts (the blocks of the symmetric pair loop).
-    const std::vector<int>& slices() const { return slices_; }
+    //- The slices of the cell sort (the blocks of the symmetric pair loop) and their order.
+    const SliceSchedule& slices() const { return slices_; }
 
     //- Width of the cells: the support and the skin.
     scalar cellSize() const { return cellSize_; }
@@ -57,8 +58,8 @@ private:
     CellList cells_;
     //- The Verlet lists.
     NeighbourList list_;
-    //- Where each slice of the sort starts.
-    std::vector<int> slices_;
+    //- The slices of the sort and the order each phase runs them.
+    SliceSchedule slices_;
     //- Positions of the real particles when the lists were built.
     std::vector<Vector> positionAtBuild_;
     //- Number of rebuilds.

@@ -159,6 +159,8 @@ TimeStepLimits SphSystem::limits() const
     const size_t nReal = particles_.nReal();
     scalar maxForce = 0;
     scalar acoustic = std::numeric_limits<scalar>::infinity();
+    // Largest and smallest: exact in any order, so the same whatever the threads.
+    #pragma omp parallel for schedule(static, 64) reduction(max: maxForce) reduction(min: acoustic)
     for (size_t i = 0; i < nReal; ++i)
     {
         maxForce = std::max(maxForce, forces_.acceleration()[i].norm());

@@ -1,6 +1,7 @@
 #include "stressTreatment/StressRelaxation.H"
 
 #include "io/Dictionary.H"
+#include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 #include "rheology/Rheology.H"
@@ -92,8 +93,7 @@ void StressRelaxation::stress
 ) const
 {
     const int first = firstComponent(particles);
-    #pragma omp parallel for schedule(static)
-    for (size_t i = 0; i < in.n; ++i) tau[i] = gather(particles.extra, first, i);
+    forEachParticle(in.n, [&](size_t i) { tau[i] = gather(particles.extra, first, i); });
 }
 
 void StressRelaxation::advance
@@ -107,11 +107,10 @@ void StressRelaxation::advance
 {
     const int first = firstComponent(particles);
     const auto& comps = components();
-    #pragma omp parallel for schedule(static)
-    for (size_t i = 0; i < in.n; ++i)
+    forEachParticle(in.n, [&](size_t i)
     {
         // Wall particles carry no stress: they present the material's.
-        if (particles.type[i] != material) continue;
+        if (particles.type[i] != material) return;
         const Tensor tau0 = gather(extraAtStart, first, i);
         // The rates at the current stage: the velocity gradient's, and the
         // Jaumann rotation of the current stress (tau^n for a leap from
@@ -139,7 +138,7 @@ void StressRelaxation::advance
 
         int k = first;
         for (const auto& [a, b] : comps) particles.extra[k++][i] = next(a, b);
-    }
+    });
 }
 
 void StressRelaxation::storeWallStress(ParticleSet& particles, const std::vector<Tensor>& tau) const

@@ -1,6 +1,7 @@
 #include "stressTreatment/ViscosityCap.H"
 
 #include "io/Dictionary.H"
+#include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleSet.H"
 #include "rheology/Rheology.H"
 
@@ -40,11 +41,10 @@ void ViscosityCap::stress
     std::vector<Tensor>& tau
 ) const
 {
-    #pragma omp parallel for schedule(static)
-    for (size_t i = 0; i < in.n; ++i)
+    forEachParticle(in.n, [&](size_t i)
     {
         tau[i] = std::min(in.viscosity[i], etaMax_)*deviatoricStrainRate(in.velocityGradient[i]);
-    }
+    });
 }
 
 scalar ViscosityCap::viscousTimeStep

@@ -1,6 +1,7 @@
 #include "timeControl/PredictorCorrector.H"
 
 #include "io/Dictionary.H"
+#include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleType.H"
 #include "sph/SphSystem.H"
 
@@ -35,15 +36,14 @@ void PredictorCorrector::step(SphSystem& system, scalar t, scalar dt)
         const auto& F = system.acceleration();
         const scalar half = 0.5*dt;
         const bool friction = system.friction().any();
-        #pragma omp parallel for schedule(static)
-        for (size_t i = 0; i < n; ++i)
+        forEachParticle(n, [&](size_t i)
         {
             p.density[i] = rho0_[i] + half*G[i];
             p.position[i] = x0_[i] + half*v0_[i];
             p.velocity[i] = p.type[i] == material
                 ? Vector(v0_[i] + half*F[i]) : bc.groupVelocity(p.group[i], t + half);
             if (friction && p.type[i] == material) system.friction().apply(p.velocity[i], i, half);
-        }
+        });
         system.advanceStress(extra0_, half);
         system.clampBoundaryDensity();
         system.refreshHalo();
@@ -58,15 +58,14 @@ void PredictorCorrector::step(SphSystem& system, scalar t, scalar dt)
         const auto& F = system.acceleration();
         // Corrector and final step (eqs 18-19): phi^{n+1} = phi^n + dt * rate^{n+1/2}.
         const bool friction = system.friction().any();
-        #pragma omp parallel for schedule(static)
-        for (size_t i = 0; i < n; ++i)
+        forEachParticle(n, [&](size_t i)
         {
             p.density[i] = rho0_[i] + dt*G[i];
             p.position[i] = x0_[i] + dt*p.velocity[i];
             p.velocity[i] = p.type[i] == material
                 ? Vector(v0_[i] + dt*F[i]) : bc.groupVelocity(p.group[i], t + dt);
             if (friction && p.type[i] == material) system.friction().apply(p.velocity[i], i, dt);
-        }
+        });
         system.advanceStress(extra0_, dt);
         system.clampBoundaryDensity();
     }

@@ -1,6 +1,7 @@
 #include "timeControl/Verlet.H"
 
 #include "io/Dictionary.H"
+#include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleType.H"
 #include "sph/SphSystem.H"
 
@@ -108,8 +109,7 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
     const auto& G = system.densityRate();
     const auto& F = system.acceleration();
     const bool friction = system.friction().any();
-    #pragma omp parallel for schedule(static)
-    for (size_t i = 0; i < n; ++i)
+    forEachParticle(n, [&](size_t i)
     {
         Vector vOld;
         for (int d = 0; d < dim; ++d) vOld[d] = velocity0[d][i];
@@ -143,7 +143,7 @@ void Verlet::step(SphSystem& system, scalar t, scalar dt)
             p.position[i] += dt*bc.groupVelocity(p.group[i], t + 0.5*dt);
             p.velocity[i] = bc.groupVelocity(p.group[i], t + dt);
         }
-    }
+    });
     if (!carried_.empty()) system.advanceStress(leapStart_, leap);
     system.clampBoundaryDensity();
     sinceEuler_ = (sinceEuler_ + 1) % eulerInterval_;

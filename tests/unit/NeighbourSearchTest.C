@@ -1,8 +1,9 @@
 // Unit tests of the neighbour search's rebuild pass (NeighbourSearch): when
 // it asks for a rebuild (never built, forced, a particle past half the
-// skin), and what a rebuild leaves: the particles sorted into slices, every
-// pair within the cell width listed once, and with a periodic halo the
-// copies that close the pairs across the boundary.
+// skin), and what a rebuild leaves: the particles sorted into slices, each
+// phase of the pair loop running its slices heaviest first, every pair within
+// the cell width listed once, and with a periodic halo the copies that close
+// the pairs across the boundary.
 
 #include "neighbours/Halo.H"
 #include "neighbours/NeighbourSearch.H"
@@ -84,7 +85,7 @@ TEST(NeighbourSearch, ListsEveryPairOnce)
     ParticleSet p = randomParticles(2, 800);
     gsph::NeighbourSearch search(0.12, 0.1);
     search.rebuild(p, gsph::Halo(), nullptr);
-    const auto& slices = search.slices();
+    const auto& slices = search.slices().starts();
     ASSERT_GE(slices.size(), 2u);
     EXPECT_EQ(slices.front(), 0);
     EXPECT_EQ(slices.back(), int(p.nReal()));
@@ -99,6 +100,43 @@ TEST(NeighbourSearch, ListsEveryPairOnce)
         }
     }
     EXPECT_EQ(listed, bruteForcePairs(p, search.cellSize()));
+}
+
+// Each phase of the pair loop runs every slice of its parity once, heaviest
+// first (listed pairs and particles), in a column whose slices weigh unequally.
+TEST(NeighbourSearch, EachPhaseRunsItsSlicesHeaviestFirst)
+{
+    ParticleSet p = randomParticles(4, 900);
+    // Twice as long in x, the slices' axis (the most cells), and a third of the
+    // particles squeezed into its first tenth: heavy slices there.
+    for (size_t i = 0; i < p.nReal(); ++i) p.position[i][0] *= i % 3 == 0 ? 0.2 : 2;
+    gsph::NeighbourSearch search(0.06, 0.1);
+    search.rebuild(p, gsph::Halo(), nullptr);
+    const gsph::SliceSchedule& schedule = search.slices();
+    const std::vector<int>& starts = schedule.starts();
+    const int nSlices = int(starts.size()) - 1;
+    ASSERT_GE(nSlices, 8);
+    std::vector<long> work(nSlices);
+    for (int s = 0; s < nSlices; ++s)
+    {
+        for (int i = starts[s]; i < starts[s + 1]; ++i)
+        {
+            work[s] += 1 + (search.list().end(i) - search.list().begin(i));
+        }
+    }
+    for (int phase = 0; phase < 2; ++phase)
+    {
+        const std::vector<int>& order = schedule.order(phase);
+        std::set<int> seen(order.begin(), order.end());
+        EXPECT_EQ(seen.size(), order.size()) << "phase " << phase << ": no slice twice";
+        EXPECT_EQ(int(order.size()), (nSlices - phase + 1)/2) << "phase " << phase << ": every slice of its parity";
+        for (size_t k = 0; k < order.size(); ++k)
+        {
+            EXPECT_EQ(order[k] % 2, phase) << "phase " << phase << " runs slice " << order[k];
+            if (k > 0) EXPECT_GE(work[order[k - 1]], work[order[k]]) << "phase " << phase << ", place " << k;
+        }
+        EXPECT_GT(work[order.front()], work[order.back()]) << "phase " << phase << ": the slices weigh unequally";
+    }
 }
 
 // Periodic in x: the particles wrapped back into the box, and the halo copies
