@@ -53,9 +53,11 @@ SolverRun::SolverRun(const Application& app)
     {
         outletHistory_ = std::make_unique<OutletHistory>(case_.caseDir, case_.startName, t_, outlets);
     }
+    // The times up to the start, the start itself by its name: a time's name is
+    // rounded, so a start stopped by a signal may be named above its exact time.
     for (const auto& [time, name] : listTimes(case_.timeRoot))
     {
-        if (time > t_) continue;
+        if (time > t_ && name != case_.startName) continue;
         written_.push_back(name);
     }
 }

@@ -10,7 +10,7 @@ startFrom startTime with a time that was not written is a fatal error, and so
 is a start time whose run state is another time's or missing, or which lacks
 one of the carried fields; a restart never rewrites its start time, nor a
 run its initial conditions, so a case whose later times are removed runs again
-alike."""
+alike; purgeWrite removes a start time whose name is rounded above its time."""
 
 import filecmp
 import os
@@ -146,6 +146,19 @@ def main():
         check("FATAL ERROR" in out and os.path.join(missing, CONTROL) in out,
               "startFrom startTime 0.015 (not written) is a fatal error naming the controlDict")
         check(times(missing) == before, "and it writes no time directory")
+
+        # purgeWrite removes a start time whose name is rounded above its exact
+        # time (as after a stop by a signal), like any other written time.
+        rounded = copy_case(base, top, "rounded")
+        set_entry(rounded, CONTROL, "endTime", "0.0123456789")
+        run("granularSPHFoam", rounded)
+        check(times(rounded)[-1] == "0.0123457", "the run to 0.0123456789 s ends with time 0.0123457 (%s)"
+              % times(rounded)[-1])
+        set_entry(rounded, CONTROL, "endTime", T)
+        set_entry(rounded, CONTROL, "purgeWrite", "1")
+        run("granularSPHFoam", rounded)
+        check(times(rounded) == ["0", T], "resumed with purgeWrite 1, it keeps 0 and %s only (%s)"
+              % (T, " ".join(times(rounded))))
 
         # A finished run run again: nothing to run, and nothing written.
         before = snapshot(full)
