@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <locale>
 #include <numeric>
 #include <sstream>
@@ -162,13 +163,14 @@ VtkWriter::VtkWriter(const fs::path& folder, const std::string& baseName)
 :
     folder_(folder),
     baseName_(baseName),
-    entries_()
+    entries_(),
+    firstWrite_(std::numeric_limits<scalar>::infinity())
 {
     if (baseName_.empty() || baseName_.find('/') != std::string::npos)
     {
         throw FatalError("invalid VTK base name '" + baseName_ + "'", "folder '" + folder_.string() + "'");
     }
-    readPvd();
+    entries_ = readCollection(pvdPath());
 }
 
 
@@ -219,16 +221,16 @@ void VtkWriter::write(scalar t, const std::vector<Vector>& points, const FieldDa
     }
 
     // Entries at or after t belong to a run being restarted from an earlier time.
-    std::vector<std::pair<scalar, std::string>> kept;
-    std::vector<std::pair<scalar, std::string>> dropped;
-    for (const auto& entry : entries_)
+    std::vector<Entry> kept;
+    std::vector<Entry> dropped;
+    for (const Entry& entry : entries_)
     {
-        (entry.first < t ? kept : dropped).push_back(entry);
+        (entry.time < t ? kept : dropped).push_back(entry);
     }
     long index = 0;
-    for (const auto& entry : kept)
+    for (const Entry& entry : kept)
     {
-        index = std::max(index, fileIndex(entry.second) + 1);
+        index = std::max(index, fileIndex(entry.file) + 1);
     }
     const std::string fileName = baseName_ + "_" + std::to_string(index) + ".vtp";
 
@@ -289,28 +291,30 @@ void VtkWriter::write(scalar t, const std::vector<Vector>& points, const FieldDa
         xml.str() + appended + "\n  </AppendedData>\n</VTKFile>\n"
     );
 
-    kept.emplace_back(t, fileName);
+    kept.push_back(Entry{t, 0, fileName});
     entries_ = std::move(kept);
+    firstWrite_ = std::min(firstWrite_, t);
     writePvd();
 
-    // Only once the collection no longer lists them are the replaced files removed.
-    for (const auto& entry : dropped)
+    // Only once the collection no longer lists them are the replaced files of
+    // this series removed (another series' files, a rank's, are left alone).
+    for (const Entry& entry : dropped)
     {
-        if (entry.second != fileName && fileIndex(entry.second) >= 0)
+        if (entry.file != fileName && fileIndex(entry.file) >= 0)
         {
-            fs::remove(folder_/entry.second, ec);
+            fs::remove(folder_/entry.file, ec);
         }
     }
 }
 
 
-void VtkWriter::readPvd()
+std::vector<VtkWriter::Entry> VtkWriter::readCollection(const fs::path& pvd)
 {
-    const fs::path pvd = pvdPath();
+    std::vector<Entry> entries;
     std::error_code ec;
     if (!fs::exists(pvd, ec))
     {
-        return;
+        return entries;
     }
     const std::string where = "file '" + pvd.string() + "'";
     std::ifstream in(pvd, std::ios::binary);
@@ -340,7 +344,9 @@ void VtkWriter::readPvd()
         const std::string tag = text.substr(at, close - at);
         std::string timeText;
         std::string file;
+        std::string partText = "0";
         scalar time = 0;
+        scalar part = 0;
         if
         (
             !attribute(tag, "timestep", timeText)
@@ -350,42 +356,54 @@ void VtkWriter::readPvd()
         {
             throw FatalError("DataSet element without a valid timestep and file", lineWhere);
         }
-        entries_.emplace_back(time, file);
+        attribute(tag, "part", partText);
+        if (!parseFinite(partText, part) || part < 0 || part != std::floor(part) || part > 1e9)
+        {
+            throw FatalError("DataSet element with a part '" + partText + "' that is no rank", lineWhere);
+        }
+        if (fs::exists(pvd.parent_path()/file, ec)) entries.push_back(Entry{time, static_cast<int>(part), file});
     }
+    return entries;
 }
 
 
 void VtkWriter::writePvd() const
 {
-    std::vector<std::pair<int, std::string>> parts;
-    for (const auto& [time, file] : entries_) parts.emplace_back(0, file);
-    AtomicDirectory::writeFileAtomic(pvdPath(), collection(parts));
+    AtomicDirectory::writeFileAtomic(pvdPath(), collection(entries_));
 }
 
 void VtkWriter::writeDecomposedPvd(const std::filesystem::path& file, int ranks) const
 {
-    std::vector<std::pair<int, std::string>> parts;
-    for (const auto& [time, name] : entries_)
+    // What the collection listed before this run (a serial run's times, or an
+    // earlier decomposition's), then this run's frames once per rank.
+    std::vector<Entry> entries;
+    for (const Entry& entry : readCollection(file))
     {
-        for (int r = 0; r < ranks; ++r) parts.emplace_back(r, "../processor" + std::to_string(r) + "/VTK/" + name);
+        if (entry.time < firstWrite_) entries.push_back(entry);
+    }
+    for (const Entry& entry : entries_)
+    {
+        if (entry.time < firstWrite_) continue;
+        for (int r = 0; r < ranks; ++r)
+        {
+            entries.push_back(Entry{entry.time, r, "../processor" + std::to_string(r) + "/VTK/" + entry.file});
+        }
     }
     std::filesystem::create_directories(file.parent_path());
-    AtomicDirectory::writeFileAtomic(file, collection(parts));
+    AtomicDirectory::writeFileAtomic(file, collection(entries));
 }
 
-std::string VtkWriter::collection(const std::vector<std::pair<int, std::string>>& parts) const
+std::string VtkWriter::collection(const std::vector<Entry>& entries)
 {
-    // parts holds each entry's parts in entry order, as many for each entry.
-    const size_t perEntry = entries_.empty() ? 1 : parts.size()/entries_.size();
     std::ostringstream xml;
     xml.imbue(std::locale::classic());
     xml << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"" << byteOrder() << "\">\n"
         << "  <Collection>\n";
-    for (size_t k = 0; k < parts.size(); ++k)
+    for (const Entry& entry : entries)
     {
-        xml << "    <DataSet timestep=\"" << exactText(entries_[k/perEntry].first) << "\" group=\"\" part=\""
-            << parts[k].first << "\" file=\"" << xmlEscaped(parts[k].second) << "\"/>\n";
+        xml << "    <DataSet timestep=\"" << exactText(entry.time) << "\" group=\"\" part=\""
+            << entry.part << "\" file=\"" << xmlEscaped(entry.file) << "\"/>\n";
     }
     xml << "  </Collection>\n"
         << "</VTKFile>\n";

@@ -255,9 +255,9 @@ TEST(VtkWriter, ResumedRunAppendsAndDropsLaterTimes)
     }
     {
         VtkWriter resumed(dir.path, "particles");
-        const std::vector<std::pair<scalar, std::string>> before
+        const std::vector<VtkWriter::Entry> before
         {
-            {0.0, "particles_0.vtp"}, {0.1, "particles_1.vtp"}, {0.2, "particles_2.vtp"}
+            {0.0, 0, "particles_0.vtp"}, {0.1, 0, "particles_1.vtp"}, {0.2, 0, "particles_2.vtp"}
         };
         EXPECT_EQ(before, resumed.entries());
         resumed.write(0.3, testPoints(1), testFields(1));
@@ -267,9 +267,9 @@ TEST(VtkWriter, ResumedRunAppendsAndDropsLaterTimes)
         // Restarted from 0.1: the entries at 0.1 and later are replaced.
         VtkWriter restarted(dir.path, "particles");
         restarted.write(0.1, testPoints(1), testFields(1));
-        const std::vector<std::pair<scalar, std::string>> after
+        const std::vector<VtkWriter::Entry> after
         {
-            {0.0, "particles_0.vtp"}, {0.1, "particles_1.vtp"}
+            {0.0, 0, "particles_0.vtp"}, {0.1, 0, "particles_1.vtp"}
         };
         EXPECT_EQ(after, restarted.entries());
     }
@@ -281,6 +281,49 @@ TEST(VtkWriter, ResumedRunAppendsAndDropsLaterTimes)
     {
         EXPECT_NE('.', entry.path().filename().string()[0]) << "temporary left: " << entry.path();
     }
+}
+
+
+// A decomposed run's collection of the whole domain keeps the times a serial
+// run listed before it; a serial run after it keeps each rank's part; a
+// listed file that is gone (its decomposition removed) is dropped.
+TEST(VtkWriter, CollectionKeepsEarlierRunsWithTheirParts)
+{
+    TemporaryDirectory dir;
+    {
+        VtkWriter serial(dir.path/"VTK", "case");
+        serial.write(0.0, testPoints(0), testFields(0));
+        serial.write(0.1, testPoints(0), testFields(0));
+    }
+    {
+        VtkWriter rank0(dir.path/"processor0"/"VTK", "case");
+        VtkWriter rank1(dir.path/"processor1"/"VTK", "case");
+        for (const double t : {0.2, 0.3})
+        {
+            rank1.write(t, testPoints(1), testFields(1));
+            rank0.write(t, testPoints(0), testFields(0));
+            rank0.writeDecomposedPvd(dir.path/"VTK"/"case.pvd", 2);
+        }
+    }
+    const std::vector<VtkWriter::Entry> decomposed
+    {
+        {0.0, 0, "case_0.vtp"}, {0.1, 0, "case_1.vtp"},
+        {0.2, 0, "../processor0/VTK/case_0.vtp"}, {0.2, 1, "../processor1/VTK/case_0.vtp"},
+        {0.3, 0, "../processor0/VTK/case_1.vtp"}, {0.3, 1, "../processor1/VTK/case_1.vtp"}
+    };
+    EXPECT_EQ(decomposed, VtkWriter(dir.path/"VTK", "case").entries()) << "the serial times kept, each rank a part";
+    {
+        // Serial again, resumed from 0.3 after the ranks' 0.2.
+        VtkWriter serial(dir.path/"VTK", "case");
+        serial.write(0.3, testPoints(0), testFields(0));
+    }
+    std::vector<VtkWriter::Entry> resumed(decomposed.begin(), decomposed.begin() + 4);
+    resumed.push_back({0.3, 0, "case_2.vtp"});
+    EXPECT_EQ(resumed, VtkWriter(dir.path/"VTK", "case").entries()) << "each rank's part kept";
+    EXPECT_TRUE(fs::exists(dir.path/"processor1"/"VTK"/"case_1.vtp")) << "another series' file is left alone";
+    fs::remove_all(dir.path/"processor1");
+    resumed.erase(resumed.begin() + 3);
+    EXPECT_EQ(resumed, VtkWriter(dir.path/"VTK", "case").entries()) << "the removed rank's file dropped";
 }
 
 
