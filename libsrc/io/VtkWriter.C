@@ -346,7 +346,6 @@ std::vector<VtkWriter::Entry> VtkWriter::readCollection(const fs::path& pvd)
         std::string file;
         std::string partText = "0";
         scalar time = 0;
-        scalar part = 0;
         if
         (
             !attribute(tag, "timestep", timeText)
@@ -357,11 +356,14 @@ std::vector<VtkWriter::Entry> VtkWriter::readCollection(const fs::path& pvd)
             throw FatalError("DataSet element without a valid timestep and file", lineWhere);
         }
         attribute(tag, "part", partText);
-        if (!parseFinite(partText, part) || part < 0 || part != std::floor(part) || part > 1e9)
+        int part = 0;
+        const char* partEnd = partText.data() + partText.size();
+        const auto [partPtr, partError] = std::from_chars(partText.data(), partEnd, part);
+        if (partError != std::errc() || partPtr != partEnd || part < 0)
         {
             throw FatalError("DataSet element with a part '" + partText + "' that is no rank", lineWhere);
         }
-        if (fs::exists(pvd.parent_path()/file, ec)) entries.push_back(Entry{time, static_cast<int>(part), file});
+        if (fs::exists(pvd.parent_path()/file, ec)) entries.push_back(Entry{time, part, file});
     }
     return entries;
 }
@@ -372,15 +374,19 @@ void VtkWriter::writePvd() const
     AtomicDirectory::writeFileAtomic(pvdPath(), collection(entries_));
 }
 
-void VtkWriter::writeDecomposedPvd(const std::filesystem::path& file, int ranks) const
+void VtkWriter::writeDecomposedPvd(const std::filesystem::path& file, int ranks)
 {
     // What the collection listed before this run (a serial run's times, or an
-    // earlier decomposition's), then this run's frames once per rank.
-    std::vector<Entry> entries;
-    for (const Entry& entry : readCollection(file))
+    // earlier decomposition's), read at the first call, then this run's frames once per rank.
+    if (!earlier_)
     {
-        if (entry.time < firstWrite_) entries.push_back(entry);
+        earlier_.emplace();
+        for (const Entry& entry : readCollection(file))
+        {
+            if (entry.time < firstWrite_) earlier_->push_back(entry);
+        }
     }
+    std::vector<Entry> entries = *earlier_;
     for (const Entry& entry : entries_)
     {
         if (entry.time < firstWrite_) continue;

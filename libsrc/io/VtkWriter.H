@@ -10,6 +10,7 @@
 #include "io/FieldData.H"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -53,7 +54,7 @@ public:
     //- this writer's first frame, then every entry of this run once per rank r,
     //- as part r, its file under ../processor<r>/VTK/ (relative to file), so
     //- ParaView opens the whole domain.
-    void writeDecomposedPvd(const std::filesystem::path& file, int ranks) const;
+    void writeDecomposedPvd(const std::filesystem::path& file, int ranks);
 
 private:
     //- The entries of the collection file whose files exist (a decomposition
@@ -77,6 +78,8 @@ private:
     std::vector<Entry> entries_;
     //- The time of this writer's first frame (infinite before it).
     scalar firstWrite_;
+    //- What the decomposed run's collection listed before this run (read at its first write).
+    std::optional<std::vector<Entry>> earlier_;
 };
 
 } // namespace gsph
