@@ -170,6 +170,34 @@ void BoundaryConditions::checkPeriodicSpan(const ParticleSet& particles, scalar 
     }
 }
 
+void BoundaryConditions::checkSymmetryPlaneWalls(const ParticleSet& particles, scalar spacing) const
+{
+    const std::vector<std::string> axes{"x", "y", "z"};
+    for (int d = 0; d < dim; ++d)
+    {
+        if (halo_.symmetrySide(d) == 0) continue;
+        const scalar plane = halo_.symmetryPlane(d);
+        // The fixed walls' particle nearest the plane, over every rank of a decomposed run.
+        std::vector<double> nearest{std::numeric_limits<double>::max()};
+        for (size_t i = 0; i < particles.nReal(); ++i)
+        {
+            if (particles.type[i] != boundary || !isWall(particles.group[i])) continue;
+            nearest[0] = std::min(nearest[0], std::abs(particles.position[i][d] - plane));
+        }
+        Communicator::world().min(nearest);
+        if (nearest[0] == std::numeric_limits<double>::max() || 2*nearest[0] <= 1.25*spacing) continue;
+        throw FatalError
+        (
+            "the walls' particles nearest the symmetry plane " + axes[d] + " = " + std::to_string(plane) + " lie "
+          + std::to_string(nearest[0]) + " m from it, so with their mirror images the walls have a gap of "
+          + std::to_string(2*nearest[0]) + " m there (more than 1.25 spacings of " + std::to_string(spacing)
+          + " m), through which the material leaks; make the tank end at the plane with a whole number of"
+            " spacings (particleGen's fitBoxes fits the walls to the tank)",
+            symmetryWhere_[d]
+        );
+    }
+}
+
 void BoundaryConditions::readSymmetryPlanes(const Dictionary& planes, const ParticleSet& initial)
 {
     const std::vector<std::string> axes{"x", "y", "z"};
@@ -211,6 +239,7 @@ void BoundaryConditions::readSymmetryPlanes(const Dictionary& planes, const Part
             );
         }
         halo_.setSymmetryPlane(d, plane, above > 0 ? 1 : -1);
+        symmetryWhere_[d] = planes.where(axes[d]);
     }
 }
 

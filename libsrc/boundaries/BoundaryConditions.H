@@ -9,6 +9,7 @@
 #include "boundaries/WallFriction.H"
 #include "neighbours/Halo.H"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,13 @@ public:
     //- direction's range (a gap of more than a spacing, or particles beyond it;
     //- collective).
     void checkPeriodicSpan(const ParticleSet& particles, scalar spacing) const;
+
+    //- Error naming the symmetry plane's entry if the fixed walls' particles
+    //- nearest it lie more than 0.625 spacings from it: with their mirror images
+    //- the walls then have a gap there of more than 1.25 spacings, through which
+    //- the material leaks (a tank that does not end at the plane on the walls'
+    //- lattice; collective).
+    void checkSymmetryPlaneWalls(const ParticleSet& particles, scalar spacing) const;
 
     //- Set the prescribed velocity of every boundary particle at time t.
     void applyVelocity(ParticleSet& particles, scalar t) const;
@@ -89,6 +97,8 @@ private:
     std::vector<WallFriction> frictions_;
     //- Periodic directions and symmetry planes.
     Halo halo_;
+    //- The entry of each direction's symmetry plane, for errors (empty if none).
+    std::array<std::string, dim> symmetryWhere_{};
     //- Where material leaves the run.
     Outlets outlets_;
     //- Lower corner of the domain box.

@@ -23,7 +23,7 @@ struct LatticeSettings
     scalar spacing = 0;
     //- Whether odd rows are shifted by half a spacing along x.
     bool staggered = false;
-    //- Whether each box's lattice is stretched to fill it exactly (its volume and mass as given).
+    //- Whether each box's lattice is stretched to fill it exactly (its volume and mass as given), and the walls' to fit the tank.
     bool fitBoxes = false;
     //- The number of layers of wall particles.
     int wallLayers = 3;

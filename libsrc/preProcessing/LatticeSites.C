@@ -29,16 +29,27 @@ void forEachSite
     const std::function<void(const Vector&, const std::array<int, dim>&)>& visit
 )
 {
+    forEachSite(lo, hi, Vector::Constant(dx), visit);
+}
+
+void forEachSite
+(
+    const Vector& lo,
+    const Vector& hi,
+    const Vector& spacing,
+    const std::function<void(const Vector&, const std::array<int, dim>&)>& visit
+)
+{
     std::array<int, dim> n{}, index{};
     for (int d = 0; d < dim; ++d)
     {
-        n[d] = sites(lo[d], hi[d], dx);
+        n[d] = sites(lo[d], hi[d], spacing[d]);
         if (n[d] <= 0) return;
     }
     while (true)
     {
         Vector x;
-        for (int d = 0; d < dim; ++d) x[d] = lo[d] + (index[d] + 0.5)*dx;
+        for (int d = 0; d < dim; ++d) x[d] = lo[d] + (index[d] + 0.5)*spacing[d];
         visit(x, index);
         int d = 0;
         while (d < dim && ++index[d] == n[d]) index[d++] = 0;
@@ -46,6 +57,6 @@ void forEachSite
     }
 }
 
-} // namespace latticeSitesSites
+} // namespace latticeSites
 
 } // namespace gsph

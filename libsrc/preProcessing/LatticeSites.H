@@ -1,6 +1,6 @@
 #pragma once
 // The sites of particleGen's square lattice: lo + (index + 1/2) dx in a box
-// [lo, hi), the whole number of particles that fills a box exactly, and the
+// [lo, hi) (or a spacing of its own along each axis), the whole number of particles that fills a box exactly, and the
 // lattice's vertical axis.
 
 #include "preProcessing/AxisBox.H"
@@ -30,6 +30,15 @@ void forEachSite
     const Vector& lo,
     const Vector& hi,
     scalar dx,
+    const std::function<void(const Vector&, const std::array<int, dim>&)>& visit
+);
+
+//- Call visit(x, index) at each site lo + (index + 1/2) spacing (each axis its own) of [lo, hi).
+void forEachSite
+(
+    const Vector& lo,
+    const Vector& hi,
+    const Vector& spacing,
     const std::function<void(const Vector&, const std::array<int, dim>&)>& visit
 );
 

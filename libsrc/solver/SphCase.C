@@ -200,6 +200,7 @@ SphCase SphCase::readAt
     BoundaryConditions boundaries(boundaryDict, particles);
     boundaries.checkGroups(particles, c.start.time, boundaryDict);
     boundaries.checkPeriodicSpan(particles, spacing);
+    boundaries.checkSymmetryPlaneWalls(particles, spacing);
     startChecks::checkParticleRecord(particles, particleProps, boundaries, c.start.timeIndex);
 
     // The side walls of a narrow channel (absent: plane strain).

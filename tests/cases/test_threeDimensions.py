@@ -9,7 +9,11 @@
    after 1 s: the pressure at depth d is rho0 g d within 3 % (hydrostatics),
    the largest speed below 1 % of sqrt(g H), no particle leaves, the mass is
    kept; channel3D's widthAveraged finds its surface across the width
-   0.3 m high (within 1 %) and reaching the far wall;
+   0.3 m high (within 1 %) and reaching the far wall; the same tank halved
+   against a symmetry plane at mid-width (0.1 m, four spacings, so the
+   mirrored floor continues the floor's rows) is the whole tank's half to
+   round-off (each particle's position and pressure), and widthAveraged
+   reads its surface as the whole tank's;
 3. the axisymmetric quarter column (two symmetry planes) is deterministic
    over thread counts and restarts bit for bit, and a run through the plane
    leaves no particle on the mirrored side."""
@@ -80,11 +84,52 @@ def cylinders_in_the_tank():
                   "a cylinder %s is refused naming its key, and nothing is written" % label)
 
 
+def halve_tank(case):
+    """The hydrostatic tank's case as its half y < 0.1 m against a symmetry plane at y = 0.1 m."""
+    gen = os.path.join(case, "system", "particleGenDict")
+    text = open(gen).read()
+    for old, new in (("max (0.4 0.2 0.4);", "max (0.4 0.1 0.4);"), ("max (0.4 0.2 0.3);", "max (0.4 0.1 0.3);"),
+                     ("walls   (left right back front bottom);", "walls   (left right back bottom);")):
+        check(old in text, "setup: the tank's entry '%s' found" % old)
+        text = text.replace(old, new)
+    with open(gen, "w") as f:
+        f.write(text)
+    with open(os.path.join(case, "constant", "boundaryProperties"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class dictionary; object boundaryProperties; }\n"
+                "symmetryPlane { y 0.1; }\n")
+
+
 def hydrostatic():
-    """The 3D tank at rest: hydrostatic pressure, no motion, no leak, mass kept."""
+    """The 3D tank at rest: hydrostatic pressure, no motion, no leak, mass kept; the same for its
+    half, whose every particle is where its partner in the whole tank is (the particle of the same
+    lattice site), with its pressure, to round-off."""
+    spacing = 0.025
+    whole, half = hydrostatic_tank(False), hydrostatic_tank(True)
+    site = lambda x: tuple(int(round(c / spacing - 0.5)) for c in x)  # noqa: E731
+    partner = {site(x): (x, p) for x, p in whole}
+    offset, worst = 0.0, 0.0
+    for x, p in half:
+        y, q = partner[site(x)]
+        offset = max(offset, max(abs(a - b) for a, b in zip(x, y)))
+        worst = max(worst, abs(p - q))
+    # The same to round-off (measured 6e-15 m and 2e-10 Pa): 1e-10 m, and 1e-6 Pa, 3e-10 of rho0 g H.
+    check(offset < 1e-10, "every particle of the half tank lies where its whole-tank partner does (within %.2g m)"
+          % offset)
+    check(worst < 1e-6, "every particle of the half tank has its whole-tank partner's pressure (within %.2g Pa)"
+          % worst)
+
+
+def hydrostatic_tank(half):
+    """The 3D tank (half: its half against a symmetry plane at mid-width) at rest; returns the
+    material's (position, pressure) at the end."""
+
+
     rho0, g, depth = 1000.0, 9.81, 0.3
-    with case_folder("verification/hydrostaticTank3D") as case:
+    width = 0.1 if half else 0.2
+    with case_folder("verification/hydrostaticTank3D", "half" if half else None) as case:
         set_entry(case, CONTROL, "writeVtk", "no")
+        if half:
+            halve_tank(case)
         run("particleGen", case)
         out = run("granularSPHFoam", case)
         check("End" in out, "the 3D tank runs to its end time")
@@ -92,15 +137,16 @@ def hydrostatic():
         pos, p = material(fields, "position"), material(fields, "pressure")
         speed = max(material(fields, "speed"))
         check(speed < 0.01 * math.sqrt(g * depth), "max speed %.2e below 1 %% of sqrt(g H)" % speed)
-        check(all(0 <= x <= 0.4 and 0 <= y <= 0.2 and 0 <= z <= depth + 0.03 for x, y, z in pos),
+        check(all(0 <= x <= 0.4 and 0 <= y <= width and 0 <= z <= depth + 0.03 for x, y, z in pos),
               "every particle stays inside the tank")
-        # Depth bands away from the free surface and the walls.
+        # Depth bands away from the free surface and the walls (but for the plane).
         worst = hydrostatic_error(pos, p, rho0, g, 0.025, (0.05, 0.1, 0.15, 0.2), 0.05,
                                   lambda x: 0.05 < x[0] < 0.35 and 0.05 < x[1] < 0.15)
         check(worst < 0.03, "pressure within 3 %% of rho0 g d (worst %.4f)" % worst)
         check(sorted(material(read_time(case, "0"), "mass")) == sorted(material(fields, "mass")),
               "every particle keeps its mass")
         width_averaged(case, depth, 0.4)
+        return list(zip(pos, p))
 
 
 def width_averaged(case, depth, length):

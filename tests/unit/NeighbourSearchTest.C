@@ -133,7 +133,10 @@ TEST(NeighbourSearch, EachPhaseRunsItsSlicesHeaviestFirst)
         for (size_t k = 0; k < order.size(); ++k)
         {
             EXPECT_EQ(order[k] % 2, phase) << "phase " << phase << " runs slice " << order[k];
-            if (k > 0) EXPECT_GE(work[order[k - 1]], work[order[k]]) << "phase " << phase << ", place " << k;
+            if (k > 0)
+            {
+                EXPECT_GE(work[order[k - 1]], work[order[k]]) << "phase " << phase << ", place " << k;
+            }
         }
         EXPECT_GT(work[order.front()], work[order.back()]) << "phase " << phase << ": the slices weigh unequally";
     }

@@ -2,8 +2,8 @@
 // in two or three dimensions (the vertical is the last axis: y in 2D, z in 3D):
 // a tank with walls of several layers of boundary particles on the faces the
 // case names (edges and corners filled), blocks of material (boxes, and in 3D
-// vertical cylinders) on a square or staggered lattice (a box's lattice
-// stretched to fill it exactly with fitBoxes), openings cut in the walls (a
+// vertical cylinders) on a square or staggered lattice (with fitBoxes a box's
+// lattice stretched to fill it exactly, and the walls' to fit the tank), openings cut in the walls (a
 // silo's orifice, left open or closed by a plug of its own group), an
 // optional gate (a plane normal to x), and a density that puts the material in hydrostatic
 // equilibrium under its own weight. Writes 0/ and constant/particleProperties,
@@ -160,10 +160,36 @@ scalar addMaterial
     return columnVolume;
 }
 
+//- The spacing of the walls' lattice along each axis: the spacing, or with fitBoxes
+//- the nearest to it that puts a whole number of sites across the tank, so that each
+//- face lies half a spacing beyond the rows inside it (a wall's first row half a
+//- spacing outside it; a symmetry plane or periodic side at the middle of a
+//- spacing) — along every axis but the vertical under an open top, where no face
+//- is. An axis the spacing already fits keeps it exactly.
+Vector wallSpacing(const AxisBox& tank, const std::vector<std::string>& walls, const LatticeSettings& lattice)
+{
+    Vector spacing = Vector::Constant(lattice.spacing);
+    if (!lattice.fitBoxes) return spacing;
+    const Vector counts = latticeSites::fittedCounts(tank, lattice.spacing);
+    for (int d = 0; d < dim; ++d)
+    {
+        if (d == vertical && !hasWall(walls, TankFaces::of(d).second)) continue;
+        const scalar fitted = tank.extent()[d]/counts[d];
+        if (std::abs(fitted - lattice.spacing) > 1e-9*lattice.spacing) spacing[d] = fitted;
+    }
+    return spacing;
+}
+
+//- The volume of a cell of the lattice of spacing (the lattice's own cell volume where it is the plain one).
+scalar cellVolume(const Vector& spacing, const LatticeSettings& lattice)
+{
+    return spacing == Vector::Constant(lattice.spacing) ? lattice.cellVolume() : spacing.prod();
+}
+
 //- Add the walls: the sites of the tank grown by wallLayers rows on each walled face that
-//- lie outside the tank, so that edges and corners are filled. A site beyond several
-//- faces joins the group of the first of them; a site in an opening is left out or
-//- joins its plug. Error for an opening that cuts no wall.
+//- lie outside the tank, so that edges and corners are filled, on the lattice of
+//- wallSpacing. A site beyond several faces joins the group of the first of them; a
+//- site in an opening is left out or joins its plug. Error for an opening that cuts no wall.
 void addWalls
 (
     ParticleBuilder& build,
@@ -174,18 +200,18 @@ void addWalls
     const LatticeSettings& lattice
 )
 {
-    const scalar dx = lattice.spacing;
-    const scalar cellVolume = lattice.cellVolume();
+    const Vector spacing = wallSpacing(tank, walls, lattice);
+    const scalar volume = cellVolume(spacing, lattice);
     const int layers = lattice.wallLayers;
     Vector wallMin = tank.min, wallMax = tank.max;
     for (int d = 0; d < dim; ++d)
     {
-        if (hasWall(walls, TankFaces::of(d).first)) wallMin[d] -= layers*dx;
-        if (hasWall(walls, TankFaces::of(d).second)) wallMax[d] += layers*dx;
+        if (hasWall(walls, TankFaces::of(d).first)) wallMin[d] -= layers*spacing[d];
+        if (hasWall(walls, TankFaces::of(d).second)) wallMax[d] += layers*spacing[d];
     }
     // The wall sites each opening cuts, to refuse an opening that cuts none.
     std::vector<long> cut(openings.size(), 0);
-    latticeSites::forEachSite(wallMin, wallMax, dx, [&](const Vector& x, const std::array<int, dim>&)
+    latticeSites::forEachSite(wallMin, wallMax, spacing, [&](const Vector& x, const std::array<int, dim>&)
     {
         for (int d = 0; d < dim; ++d)
         {
@@ -196,11 +222,11 @@ void addWalls
             {
                 if (!openings[k].box.contains(x)) continue;
                 ++cut[k];
-                if (openings[k].plugGroup > 0) build.add(x, Vector::Zero(), boundary, openings[k].plugGroup, cellVolume);
+                if (openings[k].plugGroup > 0) build.add(x, Vector::Zero(), boundary, openings[k].plugGroup, volume);
                 return;
             }
             const auto group = wallGroup.find(*face);
-            build.add(x, Vector::Zero(), boundary, group == wallGroup.end() ? 1 : group->second, cellVolume);
+            build.add(x, Vector::Zero(), boundary, group == wallGroup.end() ? 1 : group->second, volume);
             return;
         }
     });
@@ -222,6 +248,7 @@ int addGate
     ParticleBuilder& build,
     const Dictionary& dict,
     const AxisBox& tank,
+    const std::vector<std::string>& walls,
     const std::map<std::string, int>& wallGroup,
     const std::vector<WallOpening>& openings,
     const LatticeSettings& lattice
@@ -252,6 +279,9 @@ int addGate
                              "give the gate a group of its own", groupWhere);
         }
     }
+    // Across the tank the gate's rows are the walls' (wallSpacing); along x its own spacing's.
+    Vector spacing = wallSpacing(tank, walls, lattice);
+    spacing[0] = dx;
     Vector lo = tank.min, hi = tank.max;
     lo[0] = gx;
     hi[0] = gx + gateLayers*dx;
@@ -272,9 +302,9 @@ int addGate
             );
         }
     }
-    latticeSites::forEachSite(lo, hi, dx, [&](const Vector& x, const std::array<int, dim>&)
+    latticeSites::forEachSite(lo, hi, spacing, [&](const Vector& x, const std::array<int, dim>&)
     {
-        build.add(x, Vector::Zero(), boundary, gateGroup, lattice.cellVolume());
+        build.add(x, Vector::Zero(), boundary, gateGroup, cellVolume(spacing, lattice));
     });
     return gateGroup;
 }
@@ -388,7 +418,7 @@ int main(int argc, char** argv)
             const size_t nMaterial = build.set().nReal();
             const std::vector<WallOpening> openings = WallOpening::readAll(dict, wallGroup);
             addWalls(build, tank, walls, wallGroup, openings, lattice);
-            const int gateGroup = addGate(build, dict, tank, wallGroup, openings, lattice);
+            const int gateGroup = addGate(build, dict, tank, walls, wallGroup, openings, lattice);
             ParticleSet& p = build.set();
             if (p.nMaterial() == 0)
             {
