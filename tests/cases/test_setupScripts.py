@@ -23,9 +23,11 @@
    angle and the spacing (plane strain at 0), leaves a folder already set
    up as it is (the sweep resumes), and refuses an unknown model or an
    angle outside [0, 90) naming what it takes, before it makes the
-   folder;
+   folder; its half channel (3Dhalf<spacing>) has the spacing, the tank and
+   the column ending at W/2, no front wall, and a symmetry plane at W/2;
 6. every tutorial's Allrun refuses an option it does not take, and
-   channel3D's a bad angle after a good one, before it runs or writes
+   channel3D's a bad angle after a good one, or a bad spacing after a
+   good one (-halfWidth), before it runs or writes
    anything, and prints its usage for -help; every Allclean refuses an
    argument and removes nothing;
 7. channel3D's widthAveraged, on a time without positions, names the
@@ -206,6 +208,22 @@ def wall_friction_run(top):
     check(code == 0 and gsphDictionary.number(walls, "thetaW", within="sideWalls") == 12
           and not os.path.exists(solid + ".setup"),
           "wallFrictionRun: a folder already set up is left as it is, and no scratch folder stays (%s)" % out.strip())
+    half = os.path.join(top, "wallHalf")
+    code, out = script(run, half, "3Dhalf0.002", "24.8")
+    check(code == 0, "wallFrictionRun sets up half the 3D channel at 2 mm (%s)" % out.strip())
+    generator = os.path.join(half, "system", "particleGenDict")
+    tank = gsphDictionary.vector(generator, "max", within="tank")
+    column = gsphDictionary.vector(generator, "max", within="column")
+    check(gsphDictionary.number(generator, "spacing") == 0.002 and tank == [0.4, 0.0225, 0.2]
+          and column == [0.053, 0.0225, 0.1696],
+          "wallFrictionRun: the half channel at 2 mm, its tank and column ending at W/2 (%s, %s)" % (tank, column))
+    check(gsphDictionary.entry(generator, "walls") == "(left right back bottom)"
+          and "front" not in gsphDictionary.block(generator, "wallGroups"),
+          "wallFrictionRun: the half channel has no front wall (%s)" % gsphDictionary.entry(generator, "walls"))
+    check(gsphDictionary.number(os.path.join(half, "constant", "boundaryProperties"), "y", within="symmetryPlane")
+          == 0.0225 and gsphDictionary.number(os.path.join(half, "constant", "boundaryProperties"), "thetaW",
+                                              within="sideWalls") == 24.8,
+          "wallFrictionRun: the half channel's symmetry plane at y = W/2, its wall at 24.8 deg")
     planar = os.path.join(top, "wall2D")
     code, out = script(run, planar, "2D0.002", "20.9")
     check(code == 0, "wallFrictionRun sets up 2D at 2 mm, 20.9 deg (%s)" % out.strip())
@@ -266,6 +284,9 @@ def allrun_options(top):
     code, out = shell(os.path.join(channel, "Allrun"), "-wallFrictions", "12", "abc")
     check(code == 1 and "'abc'" in out and snapshot(channel) == before,
           "channel3D/Allrun -wallFrictions 12 abc: refused before the 12 deg runs (%s)" % out.strip()[-200:])
+    code, out = shell(os.path.join(channel, "Allrun"), "-halfWidth", "0.004", "0.05")
+    check(code == 1 and "'0.05'" in out and snapshot(channel) == before,
+          "channel3D/Allrun -halfWidth 0.004 0.05: refused before the 4 mm run (%s)" % out.strip()[-200:])
 
 
 def main():
