@@ -46,7 +46,7 @@ SolverRun::SolverRun(const Application& app)
     case_.control->scheduleAfter(t_);
     if (case_.control->writeVtk())
     {
-        vtk_ = std::make_unique<VtkWriter>(case_.timeRoot/"VTK", app.caseDir().filename().string());
+        vtk_ = std::make_unique<VtkWriter>(case_.timeRoot/"VTK", case_.name);
     }
     const Outlets& outlets = case_.system->boundaries().outlets();
     if (outlets.any())
@@ -169,7 +169,7 @@ std::string SolverRun::write(bool timeDirectory)
         const Communicator& comm = Communicator::world();
         if (comm.parallel() && comm.master())
         {
-            vtk_->writeDecomposedPvd(case_.caseDir/"VTK"/(case_.caseDir.filename().string() + ".pvd"), comm.size());
+            vtk_->writeDecomposedPvd(case_.caseDir/"VTK"/(case_.name + ".pvd"), comm.size());
         }
     }
     if (outletHistory_) outletHistory_->flush();

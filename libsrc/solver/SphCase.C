@@ -130,6 +130,7 @@ SphCase SphCase::readAt
 {
     SphCase c;
     c.caseDir = caseDir;
+    c.name = std::filesystem::canonical(caseDir).filename().string();
     c.timeRoot = timeRoot;
     c.control = std::make_unique<TimeControl>(controlDict);
 

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace gsph
 {
@@ -23,6 +24,8 @@ struct SphCase
 {
     //- The case folder.
     std::filesystem::path caseDir;
+    //- The case's name: the case folder's, links resolved (one VTK series whatever path reaches it).
+    std::string name;
     //- Where the time directories are: the case folder, or processorN in a decomposed run.
     std::filesystem::path timeRoot;
     //- Time and write control.

@@ -8,7 +8,9 @@ Euler cycle are written with every time.  startFrom startTime with the startTime
 of a written time resumes from that time and again ends bit for bit identical;
 startFrom startTime with a time that was not written is a fatal error, and so
 is a start time whose run state is another time's or missing, or which lacks
-one of the carried fields; a restart never rewrites its start time, nor a
+one of the carried fields; a run through a link to its folder names its VTK
+series after the folder, so resumed through either path it keeps one
+series; a restart never rewrites its start time, nor a
 run its initial conditions, so a case whose later times are removed runs again
 alike; purgeWrite removes a start time whose name is rounded above its time."""
 
@@ -108,6 +110,17 @@ def main():
                             "time 0.03 of the resumed and the uninterrupted run")
         no_leftovers(resumed)
         same_vtk(full, resumed, "the resumed run")
+
+        # The first half through a link to the case folder, the second through
+        # its own path: one VTK series, named after the folder the link reaches.
+        linked = copy_case(base, top, "linked")
+        link = os.path.join(top, "linked", "link")
+        os.symlink("case", link)
+        set_entry(linked, CONTROL, "endTime", HALF)
+        run("granularSPHFoam", link)
+        set_entry(linked, CONTROL, "endTime", T)
+        run("granularSPHFoam", linked)
+        same_vtk(full, linked, "the run through a link to its folder, resumed through the folder's own path")
 
         # startFrom startTime, from a written time of a finished run: rewrites
         # the later times with the same bytes.
