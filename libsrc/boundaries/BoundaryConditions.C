@@ -185,7 +185,8 @@ void BoundaryConditions::checkSymmetryPlaneWalls(const ParticleSet& particles, s
             nearest[0] = std::min(nearest[0], std::abs(particles.position[i][d] - plane));
         }
         Communicator::world().min(nearest);
-        if (nearest[0] == std::numeric_limits<double>::max() || 2*nearest[0] <= 1.25*spacing) continue;
+        // Beyond 1.5 spacings the walls leave an opening at the plane (a silo's orifice), the case's to choose.
+        if (2*nearest[0] <= 1.25*spacing || nearest[0] > 1.5*spacing) continue;
         throw FatalError
         (
             "the walls' particles nearest the symmetry plane " + axes[d] + " = " + std::to_string(plane) + " lie "

@@ -36,10 +36,11 @@ public:
     void checkPeriodicSpan(const ParticleSet& particles, scalar spacing) const;
 
     //- Error naming the symmetry plane's entry if the fixed walls' particles
-    //- nearest it lie more than 0.625 spacings from it: with their mirror images
-    //- the walls then have a gap there of more than 1.25 spacings, through which
-    //- the material leaks (a tank that does not end at the plane on the walls'
-    //- lattice; collective).
+    //- nearest it lie more than 0.625 and at most 1.5 spacings from it: with
+    //- their mirror images the walls then have a gap there of more than 1.25
+    //- spacings, through which the material leaks (a tank that does not end at
+    //- the plane on the walls' lattice; farther, the walls leave an opening
+    //- there, as a silo's orifice; collective).
     void checkSymmetryPlaneWalls(const ParticleSet& particles, scalar spacing) const;
 
     //- Set the prescribed velocity of every boundary particle at time t.

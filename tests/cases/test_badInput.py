@@ -490,9 +490,9 @@ def defects():
     add(Defect("boundaryProperties: particles on both sides of a symmetry plane", S,
                lambda c: append(c, BOUND, "\nsymmetryPlane\n{\n    x 0.2;\n}\n") + 2,
                BOUND, "x", ["both sides", "symmetry plane"]))
-    add(Defect("boundaryProperties: a symmetry plane the walls do not reach (a gap in them there)", S,
-               lambda c: append(c, BOUND, "\nsymmetryPlane\n{\n    x -0.04;\n}\n") + 2,
-               BOUND, "x", ["symmetry plane", "gap of 0.040000 m", "leaks"]))
+    add(Defect("boundaryProperties: a symmetry plane 0.75 spacings beyond the walls' last row (a gap in them there)", S,
+               lambda c: append(c, BOUND, "\nsymmetryPlane\n{\n    x -0.026;\n}\n") + 2,
+               BOUND, "x", ["symmetry plane", "gap of 0.012000 m", "leaks"]))
     add(Defect("boundaryProperties: a symmetry plane in a periodic direction", S,
                lambda c: append(c, BOUND, "\nperiodic\n{\n    x (-0.1 0.5);\n}\nsymmetryPlane\n{\n    x -0.1;\n}\n")
                + 6,

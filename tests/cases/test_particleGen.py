@@ -55,7 +55,8 @@ def channel(fit, half=False):
         text = text.replace("max     (0.053 0.045 0.1696);", "max     (0.053 0.0225 0.1696);")
         text = text.replace("walls       (left right back front bottom);", "walls       (left right back bottom);")
         text = text.replace("wallGroups  { back 3; front 3; }", "wallGroups  { back 3; }")
-        check("0.0225" in text and "front" not in text.split("walls ")[1].split(";")[0],
+        check(text.count("0.0225 ") == 2 and re.search(r"^walls\s+\(left right back bottom\);", text, re.MULTILINE)
+              and re.search(r"^wallGroups\s+\{ back 3; \}", text, re.MULTILINE),
               "setup: the channel3D particleGenDict halved (its entries found)")
         open(gen, "w").write(text)
         with open(os.path.join(case, "constant", "boundaryProperties"), "a") as f:

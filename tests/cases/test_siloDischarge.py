@@ -4,7 +4,10 @@ wide, filled 1.5 W deep, an orifice D in its floor opened at 0.05 s, the grains
 taken out by an outlet 0.04 m below the floor) at 4 mm, started from rest.
 
 The orifice: particleGen's opening leaves a plug of D/dx sites across and
-the floor's three layers deep, and no floor particle in the hole.
+the floor's three layers deep, and no floor particle in the hole. The silo
+as its half x > W/2 against a symmetry plane through the orifice's middle
+(its floor ends D/2 from the plane: an opening, which the start check of a
+symmetry plane's walls accepts) runs.
 
 Conservation: at every written time (all kept) the material left in the
 silo and the mass through the outlet (uniform/time's outletMass) add up to
@@ -67,6 +70,29 @@ def silo(tutorial, top, orifice, end=None):
     return case
 
 
+def half_silo(tutorial, top):
+    """The silo (D = 0.04 m) as its half x > W/2 against a symmetry plane at x = W/2, run to 0.01 s."""
+    case = os.path.join(top, "half")
+    tutorial_script(tutorial, "siloRun", case, 0.04, SPACING)
+    generator = os.path.join(case, "system", "particleGenDict")
+    text = open(generator).read()
+    for old, new in (("tank        { min (0 0);", "tank        { min (0.1 0);"),
+                     ("walls       (left right bottom);", "walls       (right bottom);"),
+                     ("min         (0.08 -0.1);", "min         (0.1 -0.1);"),
+                     ("fill { min (0 0);", "fill { min (0.1 0);")):
+        check(old in text, "setup: siloRun's particleGenDict has '%s'" % old)
+        text = text.replace(old, new)
+    with open(generator, "w") as f:
+        f.write(text)
+    with open(os.path.join(case, "constant", "boundaryProperties"), "a") as f:
+        f.write("\nsymmetryPlane { x 0.1; }\n")
+    set_entry(case, "system/controlDict", "endTime", "0.01")
+    run("particleGen", case)
+    out = run("granularSPHFoam", case)
+    check("End" in out and "0.01" in times(case),
+          "the half silo, its orifice open at the symmetry plane, is accepted and runs")
+
+
 def outlet_mass(case, name):
     """The outletMass of a written time (0 where it has none)."""
     value = gsphDictionary.entry(os.path.join(case, name, "uniform", "time"), "outletMass", required=False)
@@ -108,6 +134,7 @@ def main():
         check(len(plug) == 30 and all(x[1] < 0 and abs(x[0] - 0.1) < 0.02 for x in plug),
               "the plug fills the orifice: 30 sites (10 across, 3 layers) below the floor (%d)" % len(plug))
         check(not floor_in_hole, "no floor particle is left in the orifice (%d)" % len(floor_in_hole))
+        half_silo(tutorial, top)
         resumed = copy_case(whole, top, "resumed")
         run("granularSPHFoam", whole)
         set_entry(resumed, "system/controlDict", "endTime", "0.3")

@@ -122,8 +122,6 @@ def hydrostatic():
 def hydrostatic_tank(half):
     """The 3D tank (half: its half against a symmetry plane at mid-width) at rest; returns the
     material's (position, pressure) at the end."""
-
-
     rho0, g, depth = 1000.0, 9.81, 0.3
     width = 0.1 if half else 0.2
     with case_folder("verification/hydrostaticTank3D", "half" if half else None) as case:

@@ -123,7 +123,8 @@ std::vector<MaterialBlock> readBlocks(const Dictionary& dict, const AxisBox& tan
 
 //- Add the blocks' material: boxes on a lattice from their lower corner (fitted: stretched
 //- to hold a whole number of particles; staggered: odd rows shifted by half a spacing along
-//- x), cylinders on the tank's lattice. Returns the volume the first block's particles stand for.
+//- x), cylinders on the plain lattice from the tank's corner (never fitted). Returns the
+//- volume the first block's particles stand for.
 scalar addMaterial
 (
     ParticleBuilder& build,
