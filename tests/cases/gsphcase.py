@@ -103,6 +103,18 @@ def set_entry(case, relative, key, value):
     gsphDictionary.set_entry(os.path.join(case, relative), key, value)
 
 
+def replace_texts(case, relative, replacements):
+    """Replace each (old, new) text once in the case's file relative, checking that each old is there."""
+    path = os.path.join(case, relative)
+    with open(path) as f:
+        text = f.read()
+    for old, new in replacements:
+        check(text.count(old) == 1, "setup: %s has '%s' once" % (relative, old))
+        text = text.replace(old, new)
+    with open(path, "w") as f:
+        f.write(text)
+
+
 def run(app, case, *args, threads=1, expect=0, timeout=900):
     """Run an application on case; check its exit code; return its output."""
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))

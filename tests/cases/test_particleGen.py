@@ -24,7 +24,7 @@ it writes anything."""
 import os
 import re
 
-from gsphcase import check, execute, material, read_time, run, set_entry, snapshot, temporary_case
+from gsphcase import check, execute, material, read_time, replace_texts, run, set_entry, snapshot, temporary_case
 
 L0, H0, DX, RHO0, C0, GAMMA, G = 0.053, 0.1696, 0.004, 1550.0, 20.0, 7.0, 9.81
 
@@ -47,18 +47,13 @@ def channel(fit, half=False):
     against a symmetry plane at y = W/2): the case, the rows' y of its boundary particles
     under the column (the floor's), the side walls' rows, the material's rows and the floor's z."""
     case = temporary_case("granularDamBreak/channel3D", "channel_%s%s" % (fit, "_half" if half else ""))
-    gen = os.path.join(case, "system", "particleGenDict")
     set_entry(case, "system/particleGenDict", "fitBoxes", fit)
     if half:
-        text = open(gen).read()
-        text = text.replace("max     (0.4 0.045 0.2);", "max     (0.4 0.0225 0.2);")
-        text = text.replace("max     (0.053 0.045 0.1696);", "max     (0.053 0.0225 0.1696);")
-        text = text.replace("walls       (left right back front bottom);", "walls       (left right back bottom);")
-        text = text.replace("wallGroups  { back 3; front 3; }", "wallGroups  { back 3; }")
-        check(text.count("0.0225 ") == 2 and re.search(r"^walls\s+\(left right back bottom\);", text, re.MULTILINE)
-              and re.search(r"^wallGroups\s+\{ back 3; \}", text, re.MULTILINE),
-              "setup: the channel3D particleGenDict halved (its entries found)")
-        open(gen, "w").write(text)
+        replace_texts(case, "system/particleGenDict",
+                      (("max     (0.4 0.045 0.2);", "max     (0.4 0.0225 0.2);"),
+                       ("max     (0.053 0.045 0.1696);", "max     (0.053 0.0225 0.1696);"),
+                       ("walls       (left right back front bottom);", "walls       (left right back bottom);"),
+                       ("wallGroups  { back 3; front 3; }", "wallGroups  { back 3; }")))
         with open(os.path.join(case, "constant", "boundaryProperties"), "a") as f:
             f.write("\nsymmetryPlane\n{\n    y       0.0225;\n}\n")
     run("particleGen", case)

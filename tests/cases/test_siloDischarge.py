@@ -45,7 +45,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import (case_folder, check, copy_case, fail, fitted_slope, gsphDictionary, material,  # noqa: E402
-                      read_time, run, same_time_directory, script, set_entry, times)
+                      read_time, replace_texts, run, same_time_directory, script, set_entry, times)
 
 SPACING = 0.004
 
@@ -74,16 +74,11 @@ def half_silo(tutorial, top):
     """The silo (D = 0.04 m) as its half x > W/2 against a symmetry plane at x = W/2, run to 0.01 s."""
     case = os.path.join(top, "half")
     tutorial_script(tutorial, "siloRun", case, 0.04, SPACING)
-    generator = os.path.join(case, "system", "particleGenDict")
-    text = open(generator).read()
-    for old, new in (("tank        { min (0 0);", "tank        { min (0.1 0);"),
-                     ("walls       (left right bottom);", "walls       (right bottom);"),
-                     ("min         (0.08 -0.1);", "min         (0.1 -0.1);"),
-                     ("fill { min (0 0);", "fill { min (0.1 0);")):
-        check(old in text, "setup: siloRun's particleGenDict has '%s'" % old)
-        text = text.replace(old, new)
-    with open(generator, "w") as f:
-        f.write(text)
+    replace_texts(case, "system/particleGenDict",
+                  (("tank        { min (0 0);", "tank        { min (0.1 0);"),
+                   ("walls       (left right bottom);", "walls       (right bottom);"),
+                   ("min         (0.08 -0.1);", "min         (0.1 -0.1);"),
+                   ("fill { min (0 0);", "fill { min (0.1 0);")))
     with open(os.path.join(case, "constant", "boundaryProperties"), "a") as f:
         f.write("\nsymmetryPlane { x 0.1; }\n")
     set_entry(case, "system/controlDict", "endTime", "0.01")

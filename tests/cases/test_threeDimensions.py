@@ -27,7 +27,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import (TUTORIALS, case_folder, check, copy_case, hydrostatic_error, material, read_time,  # noqa: E402
-                      run, same_time_directory, set_entry, times)
+                      replace_texts, run, same_time_directory, set_entry, times)
 from gsphFields import thickness_front  # noqa: E402
 
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
@@ -86,14 +86,9 @@ def cylinders_in_the_tank():
 
 def halve_tank(case):
     """The hydrostatic tank's case as its half y < 0.1 m against a symmetry plane at y = 0.1 m."""
-    gen = os.path.join(case, "system", "particleGenDict")
-    text = open(gen).read()
-    for old, new in (("max (0.4 0.2 0.4);", "max (0.4 0.1 0.4);"), ("max (0.4 0.2 0.3);", "max (0.4 0.1 0.3);"),
-                     ("walls   (left right back front bottom);", "walls   (left right back bottom);")):
-        check(old in text, "setup: the tank's entry '%s' found" % old)
-        text = text.replace(old, new)
-    with open(gen, "w") as f:
-        f.write(text)
+    replace_texts(case, "system/particleGenDict",
+                  (("max (0.4 0.2 0.4);", "max (0.4 0.1 0.4);"), ("max (0.4 0.2 0.3);", "max (0.4 0.1 0.3);"),
+                   ("walls   (left right back front bottom);", "walls   (left right back bottom);")))
     with open(os.path.join(case, "constant", "boundaryProperties"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class dictionary; object boundaryProperties; }\n"
                 "symmetryPlane { y 0.1; }\n")
