@@ -9,7 +9,8 @@
 #                                 gives the targets granularSPH::granularSPH (2D)
 #                                 and granularSPH::granularSPH3D
 #   share/granularSPH/etc/bashrc  the environment file
-#   share/granularSPH/bin/        RunFunctions, CleanFunctions, gsphFields.py, gsphDictionary.py
+#   share/granularSPH/bin/        RunFunctions, CleanFunctions, gsphFields.py, gsphDictionary.py,
+#                                 gsphDepositLaws.py, gsphArguments.py
 #   share/granularSPH/tutorials/  the tutorials, without results
 include(CMakePackageConfigHelpers)
 
@@ -35,7 +36,8 @@ install(FILES ${PROJECT_SOURCE_DIR}/etc/bashrc DESTINATION ${GSPH_SHARE}/etc)
 install(FILES ${PROJECT_SOURCE_DIR}/bin/RunFunctions ${PROJECT_SOURCE_DIR}/bin/CleanFunctions
     DESTINATION ${GSPH_SHARE}/bin)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/bin/gsphFields.py DESTINATION ${GSPH_SHARE}/bin)
-install(FILES ${PROJECT_SOURCE_DIR}/bin/gsphDictionary.py DESTINATION ${GSPH_SHARE}/bin)
+install(FILES ${PROJECT_SOURCE_DIR}/bin/gsphDictionary.py ${PROJECT_SOURCE_DIR}/bin/gsphDepositLaws.py
+    ${PROJECT_SOURCE_DIR}/bin/gsphArguments.py DESTINATION ${GSPH_SHARE}/bin)
 # The tutorials as shipped: every tracked file, none of the results a run
 # leaves in the source tree (the same patterns as .gitignore).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials DESTINATION ${GSPH_SHARE} USE_SOURCE_PERMISSIONS

@@ -4,13 +4,18 @@ granularSPHFoam, surfaceSample (and rsmCompare for a = 3.2). Checks that every
 output exists and is sane: material mass conserved exactly, the front advanced
 beyond l0, the height at the back wall fell (for a = 3.2 and 2.4; for
 a = 0.46 it stays, the top left standing), surfaces sampled at every time,
-plots and VTK written; for a = 0.46 the back of the column stays static (the
+plots and VTK written, the laws surfaceSample holds the deposit against those
+of the scripts' bin/gsphDepositLaws.py (each of their pieces: a = 0.46 the
+small-a runout and height, 2.4 the runout between the two pieces, 3.2 the
+large-a runout); for a = 0.46 the back of the column stays static (the
 largest static wedge of the study) and the surface, sampled in bins of two
 spacings, falls towards the front."""
 
 import os
+import re
 
 from gsphcase import *
+import gsphDepositLaws
 
 CASES = {"a3.2": (0.008, 0.053, 0.1696), "a2.4": (0.008, 0.056, 0.1344), "a0.46": (0.006, 0.108, 0.0497)}
 
@@ -31,6 +36,13 @@ for name, (spacing, l0, h0) in CASES.items():
         with open(os.path.join(case, "system", "surfaceSampleDict"), "a") as sample:
             sample.write("binWidth %g;\n" % (2 * spacing))
     run("surfaceSample", case)
+    deposit = open(os.path.join(case, "postProcessing", "surfaceSample", "deposit.dat")).read()
+    a = float(re.search(r"a = h0/l0 = (\S+)", deposit).group(1))
+    for quantity, law in (("runout", gsphDepositLaws.lube_runout), ("height", gsphDepositLaws.lube_height)):
+        written_law = float(re.search(r"^%s \S+ (\S+)" % quantity, deposit, re.MULTILINE).group(1))
+        check(abs(written_law - law(a)) <= 1e-5 * law(a),
+              "%s: the %s law surfaceSample wrote (%g) is gsphDepositLaws' (%g) at a = %g"
+              % (name, quantity, written_law, law(a), a))
     written = times(case)
     check(len(written) >= 5, name + ": %d time directories written" % len(written))
     for t in written:

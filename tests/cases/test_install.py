@@ -11,7 +11,8 @@
      installation runs from its Allrun (the installed applications, found on
      PATH) and its Allclean leaves it as it was copied; the aspect-ratio
      sweep's sweepRun, copied out, sets a column up from the installed a3.2
-     tutorial with the installed dictionary module (gsphDictionary.py);
+     tutorial with the installed dictionary, laws and arguments modules
+     (gsphDictionary.py, gsphDepositLaws.py, gsphArguments.py);
   4. cpack builds the .deb from the same rules: it holds the same files under
      /usr, declares its Debian dependencies (the shared libraries the
      binaries link, found by dpkg-shlibdeps, and gnuplot, python3 and the
@@ -62,6 +63,7 @@ def main():
                  "include/granularSPH/core/Dimension.H", "share/granularSPH/etc/bashrc",
                  "share/granularSPH/bin/RunFunctions", "share/granularSPH/bin/CleanFunctions",
                  "share/granularSPH/bin/gsphFields.py", "share/granularSPH/bin/gsphDictionary.py",
+                 "share/granularSPH/bin/gsphDepositLaws.py", "share/granularSPH/bin/gsphArguments.py",
                  "share/granularSPH/tutorials/granularDamBreak/a3.2/Allrun",
                  "share/granularSPH/tutorials/granularDamBreak/a3.2/reference/surfaceSample/deposit.dat"):
         check(os.path.exists(os.path.join(prefix, path)), "installed %s" % path)

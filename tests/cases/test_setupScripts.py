@@ -145,6 +145,18 @@ def sweep_run(top):
     code, out = script(sweep, bad, "1.2", "channels", "0.004")
     check(code != 0 and "channel" in out and "planeStrain" in out and not os.path.exists(bad),
           "sweepRun: an unknown model is refused naming the valid ones, no folder made (%s)" % out.strip())
+    refuses_numbers(sweep, bad, (("0", "channel", "0.004"), "A", "'0'"), (("-1", "channel", "0.004"), "A", "'-1'"),
+                    (("1.2", "channel", "4mm"), "SPACING", "'4mm'"), (("1.2", "channel", "nan"), "SPACING", "'nan'"))
+
+
+def refuses_numbers(setup, case, *calls):
+    """Each (arguments, name, found) of calls makes setup exit non-zero naming the argument and the value
+    it found, before it makes case."""
+    for args, name, found in calls:
+        code, out = script(setup, case, *args)
+        check(code != 0 and ("%s is a positive number" % name) in out and found in out and not os.path.exists(case),
+              "%s %s: refused naming %s, no folder made (%s)"
+              % (os.path.basename(setup), " ".join(args), name, out.strip()[-120:]))
 
 
 def column_run(top):
@@ -160,6 +172,12 @@ def column_run(top):
           "columnRun: R0 = %g m, h0 = %g m" % (r0, h0))
     end = gsphDictionary.number(os.path.join(case, "system", "controlDict"), "endTime")
     check(abs(end - 12 * math.sqrt(h0 / 9.81)) < 1e-5, "columnRun: endTime 12 tau_c (%g s)" % end)
+    lube = 1.6 * a ** 0.5
+    extent = gsphDictionary.vector(gen, "max", within="tank")[0]
+    check(0 <= extent - 1.4 * r0 * (1 + lube) < 0.01 + 1e-9,
+          "columnRun: the quarter tank %.3f m wide (1.4 (1 + Lube's 2004 %.3f) R0, rounded up to 0.01 m)"
+          % (extent, lube))
+    refuses_numbers(column, os.path.join(top, "badColumn"), (("0",), "A", "'0'"), (("2", "inf"), "SPACING", "'inf'"))
 
 
 def chute_run(top):

@@ -1,0 +1,58 @@
+"""The published scaling laws of a collapsed granular column's deposit, for
+the tutorials' setup and table scripts, so that each script does not carry
+its own copy. The first two are those of the solver's own
+libsrc/postProcessing/DepositLaws and AxisymmetricDepositLaws, which
+surfaceSample writes to deposit.dat (case.collapseTutorials checks that the
+two agree); the rest are used by the scripts only.
+
+Plane (a = h0/l0, a column of length l0 against a back wall):
+  Lube, Huppert, Sparks & Freundt 2005, Phys. Rev. E 72, 041301:
+      (L - l0)/l0 = 1.2 a (a <= 1.8), 1.9 a^(2/3) (a >= 2.8), linear in a
+      between (the paper gives no law there);
+      H/l0 = a (a <= 1.15), a^(2/5) above;
+  Lajeunesse, Monnier & Homsy 2005, Phys. Fluids 17, 103302:
+      (L - l0)/l0 = 1.8 a (a < 3), 2.3 a^(2/3) above, the prefactors as fitted
+      to their data by Lagree, Staron & Popinet 2011, J. Fluid Mech. 686
+      (eq. 3.1; not checked against the primary text here);
+      H/l0 = a (a < 0.7), proportional to a^(1/3) above (no prefactor given:
+      taken continuous at 0.7, 0.7^(2/3) a^(1/3)).
+Axisymmetric (a = h0/R0, a cylinder of radius R0):
+  Lube, Huppert, Sparks & Hallworth 2004, J. Fluid Mech. 508 (abstract):
+      (R - R0)/R0 = 1.24 a (a < 1.7), 1.6 a^(1/2) above."""
+
+
+def _positive(a):
+    """a, or a ValueError unless it is a positive aspect ratio."""
+    if not a > 0:
+        raise ValueError("expected a positive aspect ratio, found %r" % (a,))
+    return a
+
+
+def lube_runout(a):
+    """(L - l0)/l0 of Lube et al. 2005 at aspect ratio a."""
+    if _positive(a) <= 1.8:
+        return 1.2 * a
+    if a >= 2.8:
+        return 1.9 * a ** (2.0 / 3.0)
+    small, large = 1.2 * 1.8, 1.9 * 2.8 ** (2.0 / 3.0)
+    return small + (large - small) * (a - 1.8) / (2.8 - 1.8)
+
+
+def lube_height(a):
+    """H/l0 of Lube et al. 2005 at aspect ratio a."""
+    return a if _positive(a) <= 1.15 else a ** 0.4
+
+
+def lajeunesse_runout(a):
+    """(L - l0)/l0 of Lajeunesse et al. 2005 (prefactors of Lagree et al. 2011) at aspect ratio a."""
+    return 1.8 * a if _positive(a) < 3 else 2.3 * a ** (2.0 / 3.0)
+
+
+def lajeunesse_height(a):
+    """H/l0 of Lajeunesse et al. 2005, continuous at a = 0.7, at aspect ratio a."""
+    return a if _positive(a) < 0.7 else 0.7 ** (2.0 / 3.0) * a ** (1.0 / 3.0)
+
+
+def lube_axisymmetric_runout(a):
+    """(R - R0)/R0 of Lube et al. 2004 at aspect ratio a = h0/R0."""
+    return 1.24 * a if _positive(a) < 1.7 else 1.6 * a ** 0.5
