@@ -188,8 +188,8 @@ scalar addMaterial
 }
 
 //- Add the walls: the sites of the tank grown by wallLayers rows on each walled face that
-//- lie outside the tank, so that edges and corners are filled, on the lattice of
-//- spacing (wallSpacing). A site beyond several faces joins the group of the first of them; a
+//- lie outside the tank, so that edges and corners are filled, on the walls' lattice
+//- (wallLattice, from wallSpacing). A site beyond several faces joins the group of the first of them; a
 //- site in an opening is left out or joins its plug. Error for an opening that cuts no wall.
 void addWalls
 (
@@ -198,21 +198,21 @@ void addWalls
     const std::vector<std::string>& walls,
     const std::map<std::string, int>& wallGroup,
     const std::vector<WallOpening>& openings,
-    const Vector& spacing,
+    const Vector& wallLattice,
     const LatticeSettings& lattice
 )
 {
-    const scalar volume = cellVolume(spacing, lattice);
+    const scalar volume = cellVolume(wallLattice, lattice);
     const int layers = lattice.wallLayers;
     Vector wallMin = tank.min, wallMax = tank.max;
     for (int d = 0; d < dim; ++d)
     {
-        if (hasWall(walls, TankFaces::of(d).first)) wallMin[d] -= layers*spacing[d];
-        if (hasWall(walls, TankFaces::of(d).second)) wallMax[d] += layers*spacing[d];
+        if (hasWall(walls, TankFaces::of(d).first)) wallMin[d] -= layers*wallLattice[d];
+        if (hasWall(walls, TankFaces::of(d).second)) wallMax[d] += layers*wallLattice[d];
     }
     // The wall sites each opening cuts, to refuse an opening that cuts none.
     std::vector<long> cut(openings.size(), 0);
-    latticeSites::forEachSite(wallMin, wallMax, spacing, [&](const Vector& x, const std::array<int, dim>&)
+    latticeSites::forEachSite(wallMin, wallMax, wallLattice, [&](const Vector& x, const std::array<int, dim>&)
     {
         for (int d = 0; d < dim; ++d)
         {
