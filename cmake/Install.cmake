@@ -10,7 +10,7 @@
 #                                 and granularSPH::granularSPH3D
 #   share/granularSPH/etc/bashrc  the environment file
 #   share/granularSPH/bin/        RunFunctions, CleanFunctions, gsphFields.py, gsphDictionary.py,
-#                                 gsphDepositLaws.py, gsphArguments.py
+#                                 gsphDepositLaws.py, gsphArguments.py, gsphResults.py
 #   share/granularSPH/tutorials/  the tutorials, without results
 include(CMakePackageConfigHelpers)
 
@@ -37,7 +37,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/bin/RunFunctions ${PROJECT_SOURCE_DIR}/bin/C
     DESTINATION ${GSPH_SHARE}/bin)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/bin/gsphFields.py DESTINATION ${GSPH_SHARE}/bin)
 install(FILES ${PROJECT_SOURCE_DIR}/bin/gsphDictionary.py ${PROJECT_SOURCE_DIR}/bin/gsphDepositLaws.py
-    ${PROJECT_SOURCE_DIR}/bin/gsphArguments.py DESTINATION ${GSPH_SHARE}/bin)
+    ${PROJECT_SOURCE_DIR}/bin/gsphArguments.py ${PROJECT_SOURCE_DIR}/bin/gsphResults.py DESTINATION ${GSPH_SHARE}/bin)
 # The tutorials as shipped: every tracked file, none of the results a run
 # leaves in the source tree (the same patterns as .gitignore).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials DESTINATION ${GSPH_SHARE} USE_SOURCE_PERMISSIONS

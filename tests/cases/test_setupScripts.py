@@ -36,7 +36,13 @@
    anything, and prints its usage for -help; every Allclean refuses an
    argument and removes nothing;
 7. channel3D's widthAveraged, on a time without positions, names the
-   missing field instead of ending in a traceback."""
+   missing field instead of ending in a traceback;
+8. the sweep's sweepTable and the axisymmetric tutorial's columnTable print
+   a run's deposit beside the laws (Lube et al. 2005 and Lajeunesse et al.
+   2005 at a = 3.2 from bin/gsphDepositLaws.py; the column's from
+   deposit.dat), and a run without deposit.dat, or a deposit.dat without an
+   entry, exits naming the file and the entry (bin/gsphResults.py), with no
+   traceback."""
 
 import glob
 import math
@@ -213,6 +219,44 @@ def width_averaged_missing_field(top):
           "widthAveraged without positions: names the field, no traceback (%s)" % out.strip()[-200:])
 
 
+def table_scripts(top):
+    """The sweep's and the axisymmetric tutorial's tables read a run's deposit.dat: they print the sweep's
+    laws and the column's (from deposit.dat) beside the run's deposit, and a run without deposit.dat, or
+    one without an entry, exits naming the file (and the entry) with no traceback."""
+    reference = os.path.join(TUTORIALS, "granularDamBreak", "a3.2", "reference", "surfaceSample", "deposit.dat")
+    text = open(reference).read()
+    runs = {"channel_a3.2_s0.004": text, "axisymmetric": text.replace("h0/l0", "h0/R0").replace("l0 = ", "R0 = "),
+            "noHeight": "".join(l for l in text.splitlines(True) if not l.startswith("height"))}
+    for name, content in runs.items():
+        os.makedirs(os.path.join(top, name, "postProcessing", "surfaceSample"))
+        with open(os.path.join(top, name, "postProcessing", "surfaceSample", "deposit.dat"), "w") as f:
+            f.write(content)
+    sweep = os.path.join(TUTORIALS, "granularDamBreak", "aspectRatioSweep", "sweepTable")
+    column = os.path.join(TUTORIALS, "granularDamBreak", "axisymmetricColumn", "columnTable")
+    code, out = script(sweep, os.path.join(top, "channel_a3.2_s0.004"))
+    row = [l.split() for l in out.splitlines() if l.startswith("channel ")]
+    check(code == 0 and len(row) == 1 and row[0][:6] == ["channel", "0.004", "3.2", "2.747", "3.509", "1.533"]
+          and row[0][7:9] == ["4.126", "1.592"] and row[0][10:12] == ["4.995", "1.162"],
+          "sweepTable: the run's runout 2.747 (farthest 3.509) and height 1.533, Lube's 4.126 and 1.592, "
+          "Lajeunesse's 4.995 and 1.162 at a = 3.2 (%s)" % out.strip()[-200:])
+    code, out = script(column, os.path.join(top, "axisymmetric"))
+    check(code == 0 and "3.2 0.053 2.7474 3.5094 4.1259 -33.4 1.5326 1.5924 -3.8" in out,
+          "columnTable: the run's deposit beside the laws deposit.dat gives (%s)" % out.strip()[-120:])
+    for table in (sweep, column):
+        missing = os.path.join(top, "noRun")
+        code, out = script(table, missing)
+        check(code != 0 and os.path.join(missing, "postProcessing", "surfaceSample", "deposit.dat") in out
+              and "Traceback" not in out,
+              "%s without deposit.dat: exits naming it, no traceback (%s)" % (os.path.basename(table), out.strip()[-160:]))
+    code, out = script(column, os.path.join(top, "noHeight"))
+    check(code != 0 and "h0/R0" in out and "Traceback" not in out,
+          "columnTable on a 2D deposit.dat: names the entry it lacks, no traceback (%s)" % out.strip()[-160:])
+    code, out = script(sweep, os.path.join(top, "noHeight"))
+    check(code != 0 and "^height" in out and "noHeight" in out and "Traceback" not in out,
+          "sweepTable on a deposit.dat without its height: names the file and the entry, no traceback (%s)"
+          % out.strip()[-160:])
+
+
 def half_channel(run, case, model):
     """Set up wallFrictionRun's half channel MODEL at 24.8 deg in case; return its particleGenDict
     and the upper corners of its tank and column."""
@@ -349,6 +393,7 @@ def main():
     column_run(top)
     chute_run(top)
     wall_friction_run(top)
+    table_scripts(top)
     shutil.rmtree(top, ignore_errors=True)
 
 

@@ -1,0 +1,40 @@
+"""Reading the numbers that a case's runs wrote to their result files
+(surfaceSample's deposit.dat, widthAveraged.dat, particleProperties) from
+the tutorials' table scripts, so that each script does not carry its own
+reader. A missing file, or one without what a pattern asks for, exits
+naming the script, the file and the pattern, and what makes the file."""
+
+import os
+import re
+import sys
+
+
+def _fail(message):
+    """Exit with message, prefixed by the running script's name."""
+    sys.exit("%s: %s" % (os.path.basename(sys.argv[0]) or "python", message))
+
+
+def text(path, made_by):
+    """The result file at path, or exit naming it and made_by (what writes it: 'run Allrun -halfWidth')."""
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError as e:
+        _fail("cannot read %s (%s); %s" % (path, e.strerror, made_by))
+
+
+def numbers(path, pattern, made_by):
+    """Every number that pattern's one group matches in the result file at path (^ and $ at each line),
+    or exit naming the file and the pattern if none does."""
+    found = re.findall(pattern, text(path, made_by), re.MULTILINE)
+    if not found:
+        _fail("%s has nothing that matches '%s'; %s" % (path, pattern, made_by))
+    try:
+        return [float(v) for v in found]
+    except ValueError:
+        _fail("%s: '%s' matches '%s', which is not a number" % (path, pattern, found[0]))
+
+
+def number(path, pattern, made_by):
+    """The first number that pattern's one group matches in the result file at path (as numbers)."""
+    return numbers(path, pattern, made_by)[0]
