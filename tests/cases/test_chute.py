@@ -10,7 +10,9 @@ from the two lowest rows, below 2 % of the surface speed) and never run past
 the analytical surface speed by 10 % (with the study's dynamic walls the
 layer left its base at 4.5 s and reached 2.9 times it by 6 s); its profile,
 averaged over 4-10 s, must be the Bagnold profile within 3 % (GDR MiDi 2004;
-Jop, Forterre & Pouliquen 2006), with mass conserved exactly.
+Jop, Forterre & Pouliquen 2006), its depth-averaged speed 3/5 of its surface
+speed within 3 % (Bagnold's u ~ h^(3/2) - (h - z)^(3/2) averaged over the
+depth), with mass conserved exactly.
 The same layer under the viscosity cap (etaMax 5 Pa s, predictor-corrector),
 run 6 s and averaged over 4-6 s, must pass the same checks against the 1D
 layer with the same cap (which leads the uncapped one by 6 % at 1 s): with
@@ -69,6 +71,13 @@ def chute(top, name, end, average_from, settings="", eta_max=math.inf):
     error = bagnoldProfile.profile_error(case, theta, average_from)
     check(error < 0.03, "the profile averaged over %g-%g s is the Bagnold profile within 3 %% (L2 %.4f)"
           % (average_from, end, error))
+    steady = [r for r in rows if r["time"] >= average_from - 1e-9]
+    depth_averaged = sum(r["mean"] for r in steady) / len(steady)
+    surface = sum(r["surface"] for r in steady) / len(steady)
+    check(abs(depth_averaged / surface - 0.6) < 0.03 * 0.6,
+          "over %g-%g s the depth-averaged speed is 3/5 of the surface speed within 3 %% (%.4f of it; "
+          "the flux %.4f of Bagnold's 3/5 u_s h)" % (average_from, end, depth_averaged / surface,
+                                                    depth_averaged / (0.6 * exact)))
     mass0 = sorted(material(read_time(case, "0"), "mass"))
     mass1 = sorted(material(read_time(case, times(case)[-1]), "mass"))
     check(mass0 == mass1, "every material particle keeps its mass (mass conserved exactly)")
