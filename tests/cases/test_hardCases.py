@@ -2,9 +2,10 @@
 particle leaving the domain, with the mass conserved exactly, and with a
 usable step under the study's alpha_r = 1e-6 1/s (elastoPlastic keeps the
 step acoustic: no viscous limit binds).
-  1. a tall column, a = 10 (l0 = 0.02 m, h0 = 0.2 m) at the tutorial's 4 mm;
-  2. the finest a = 3.2 resolution of the study (1 mm, about 20k particles)
-     for a short time;
+  1. a tall column, a = 10 (l0 = 0.02 m, h0 = 0.2 m) at the tutorial's 4 mm,
+     run until the solver finds it at rest (within 3 s, 21 tau_c);
+  2. the finest resolution of the a3.2 tutorial (its -finest run: 0.5 mm,
+     40752 particles) for a short time (0.004 s, 800 steps);
   3. a deposit left at rest: the a = 3.2 collapse at the tutorial's 4 mm run
      to rest and then for 10 tau_c more must not creep nor explode: after the
      10 tau_c the largest speed in the deposit's body is below 1e-3
@@ -53,21 +54,26 @@ text = open(case + "/system/particleGenDict").read()
 text = text.replace("max     (0.053 0.1696);", "max     (0.02 0.2);").replace("x       0.053;", "x       0.02;")
 text = text.replace("top     0.2;", "top     0.26;")
 open(case + "/system/particleGenDict", "w").write(text)
-set_entry(case, "system/controlDict", "endTime", "0.15")
-set_entry(case, "system/controlDict", "writeInterval", "0.05")
+set_entry(case, "system/controlDict", "endTime", "3")
+set_entry(case, "system/controlDict", "writeInterval", "0.25")
+set_entry(case, "system/controlDict", "writeVtk", "no")
+set_entry(case, "system/controlDict", "referenceLength", "0.2")
 set_entry(case, "constant/physicalProperties", "c0", "25")
 run("particleGen", case)
-common_checks("a = 10", case, run("granularSPHFoam", case, threads=2))
+log = run("granularSPHFoam", case, threads=2)
+common_checks("a = 10", case, log)
+rest = re.search(r"the material came to rest at time (\S+)", log)
+check(rest is not None, "a = 10: comes to rest within 3 s (%s)" % (rest.group(1) + " s" if rest else "not at rest"))
 
-# 2. the finest a = 3.2 resolution, a short time
-case = temporary_case("granularDamBreak/a3.2", "a3.2fine")
-set_entry(case, "system/particleGenDict", "spacing", "0.001")
+# 2. the a3.2 tutorial's finest resolution (Allrun -finest), a short time
+case = temporary_case("granularDamBreak/a3.2", "a3.2finest")
+set_entry(case, "system/particleGenDict", "spacing", "0.0005")
 set_entry(case, "system/controlDict", "endTime", "0.004")
 set_entry(case, "system/controlDict", "writeInterval", "0.002")
 set_entry(case, "system/controlDict", "writeVtk", "no")
 run("particleGen", case)
-last = common_checks("1 mm", case, run("granularSPHFoam", case, threads=2))
-check(len(last["mass"]) > 10000, "1 mm: %d particles" % len(last["mass"]))
+last = common_checks("0.5 mm", case, run("granularSPHFoam", case, threads=2))
+check(len(last["mass"]) > 40000, "0.5 mm: %d particles" % len(last["mass"]))
 
 # 3. a deposit left at rest for 10 tau_c
 h0 = 0.1696
