@@ -4,7 +4,9 @@ granularSPHFoam, surfaceSample (and rsmCompare for a = 3.2). Checks that every
 output exists and is sane: material mass conserved exactly, the front advanced
 beyond l0, the height at the back wall fell (for a = 3.2 and 2.4; for
 a = 0.46 it stays, the top left standing), surfaces sampled at every time,
-plots and VTK written, the laws surfaceSample holds the deposit against those
+plots and VTK written, a static wedge against the back wall at 1/4 and 1 tau_c
+and at 1/4 tau_c the failure line meeting the bed within its bin of the
+gate (the failure starts next to it), the laws surfaceSample holds the deposit against those
 of the scripts' bin/gsphDepositLaws.py (each of their pieces: a = 0.46 the
 small-a runout and height, 2.4 the runout between the two pieces, 3.2 the
 large-a runout); for a = 0.46 the back of the column stays static (the
@@ -16,6 +18,23 @@ import re
 
 from gsphcase import *
 import gsphDepositLaws
+
+def failure_line(case, time):
+    """The segments of surfaceSample's failure line at a written time (lists of (x, h)) and its bin width."""
+    segments, points, width = [], [], None
+    for text in open(os.path.join(case, "postProcessing", "surfaceSample", time, "failureLine.dat")):
+        if text.startswith("#"):
+            found = re.search(r"bins of (\S+) m", text)
+            width = float(found.group(1)) if found else width
+            continue
+        if not text.strip():
+            if points:
+                segments.append(points)
+            points = []
+            continue
+        points.append(tuple(float(v) for v in text.split()[:2]))
+    return segments + ([points] if points else []), width
+
 
 CASES = {"a3.2": (0.008, 0.053, 0.1696), "a2.4": (0.008, 0.056, 0.1344), "a0.46": (0.006, 0.108, 0.0497)}
 
@@ -51,6 +70,20 @@ for name, (spacing, l0, h0) in CASES.items():
     for f in ("surfaces.png", "frontHeight.png"):
         check(os.path.getsize(os.path.join(case, "postProcessing", "plots", f)) > 1000, name + ": plot " + f)
     check(os.path.isfile(os.path.join(case, "VTK", os.path.basename(case) + ".pvd")), name + ": VTK collection")
+    # The failure (verification.md, check 4; Lajeunesse, Monnier & Homsy 2005): at 1/4 tau_c the
+    # static base ends on the bed next to the gate (within the line's resolution, one bin: the
+    # line ends at a bin's edge), and a static wedge stands against the back wall at 1/4 and 1 tau_c.
+    for snapshot_time, label in ((0.25 * tau_c, "1/4"), (tau_c, "1")):
+        nearest = min(written, key=lambda t: abs(float(t) - snapshot_time))
+        line, bin_width = failure_line(case, nearest)
+        check(line and line[0][0][0] == 0.0 and line[0][0][1] >= 2 * spacing,
+              "%s: at %s tau_c a static wedge %.3f m high stands against the back wall"
+              % (name, label, line[0][0][1] if line else 0.0))
+        if label == "1/4":
+            foot = line[0][-1][0] if line else -1.0
+            check(line and line[0][-1][1] == 0.0 and abs(foot - l0) <= bin_width * (1 + 1e-9),
+                  "%s: at 1/4 tau_c the failure line meets the bed at x = %.3f m, within its bin of %g m of "
+                  "the gate (l0 = %.3f m)" % (name, foot, bin_width, l0))
     first, last = read_time(case, "0"), read_time(case, written[-1])
     check(sorted(material(first, "mass")) == sorted(material(last, "mass")), name + ": mass conserved exactly")
     front = [l.split() for l in open(os.path.join(case, "postProcessing", "surfaceSample", "front.dat"))
