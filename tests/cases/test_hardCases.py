@@ -27,8 +27,11 @@ step acoustic: no viscous limit binds).
      slowly (up to 5e-3 sqrt(g h0) in our runs), as in the width-averaged model of Jop,
      Forterre and Pouliquen (2005), and drag the particles their kernels
      reach; their speed is printed.
-Zero and negative pressures at the free surface occur in all three (the
-clipped granular pressure is checked directly by the unit tests)."""
+Zero and negative pressures at the free surface occur in all three: each
+test asserts that some material particle is at p <= 0 at some write, and
+that the inertial number, the viscosity and the friction coefficient are
+finite at every material particle at every write (the clipped granular
+pressure is checked directly by the unit tests)."""
 
 import math
 import re
@@ -41,6 +44,14 @@ def common_checks(name, case, log):
     check("FATAL" not in log, name + ": no fatal error")
     first, last = read_time(case, "0"), read_time(case, times(case)[-1])
     check(all(math.isfinite(c) for v in last["velocity"] for c in v), name + ": every velocity finite")
+    tension, finite = 0, True
+    for t in times(case)[1:]:
+        fields = read_time(case, t)
+        tension += sum(1 for p in material(fields, "pressure") if p <= 0)
+        finite = finite and all(math.isfinite(x) for key in ("inertialNumber", "viscosity", "friction")
+                                for x in material(fields, key))
+    check(tension > 0, name + ": zero or negative pressures occur (%d particle-writes at p <= 0)" % tension)
+    check(finite, name + ": the inertial number, viscosity and friction finite at every write, p <= 0 included")
     check(sorted(material(first, "mass")) == sorted(material(last, "mass")), name + ": mass conserved exactly")
     limits = re.findall(r"limited by (\w+)", log)
     check(limits and "viscous" not in limits, name + ": the step is never viscous-limited (%s)" % set(limits))
