@@ -7,10 +7,11 @@ y = L, for the Morris laminar term and for the stress-tensor term of eq 6:
                  - sum_n 4 F L^2/(nu pi^3 (2n+1)^3) sin((2n+1) pi y/L)
                          exp(-(2n+1)^2 pi^2 nu t/L^2),
    L2 error within 2 % at every write from 0.025 s (a quarter of the
-   viscous time L^2/(pi^2 nu)) to the steady state at 1.5 s, at 20
-   particles across;
+   viscous time L^2/(pi^2 nu)) to 1 s (ten of them), at 20 particles
+   across;
 2. the steady profile u(y) = F y (L - y)/(2 nu) (the analytical solution of
-   plane Poiseuille flow) within 2 % at 20 particles across;
+   plane Poiseuille flow; the series differs from it by e^-10 from 1 s on)
+   within 2 % at every write from 1 s to 1.5 s, at 20 particles across;
 3. the error falls with the spacing: at 10 particles across the start-up
    (0.05 s) and the steady profile are further from the series than at 20."""
 
@@ -53,16 +54,25 @@ def errors(term, spacing):
     return {t: l2_error(case, t) for t in times(case)[1:]}
 
 
+def worst(found, start, end):
+    """The write between start and end (s) whose error is largest, and that error."""
+    within = [t for t in found if start - 1e-9 <= float(t) <= end + 1e-9]
+    time = max(within, key=found.get)
+    return time, found[time]
+
+
 for term in ("laminar", "stressTensor"):
     found = errors(term, 0.005)
     last = max(found, key=float)
-    worst = max(found, key=found.get)
-    print("%s: L2 against the series %.4f at 0.025 s, %.4f at 0.05 s, worst %.4f at %s s, %.4f at %s s"
-          % (term, found["0.025"], found["0.05"], found[worst], worst, found[last], last))
-    check(found[worst] < 0.02, "%s: the start-up within 2 %% of the series at every write (worst %.4f at %s s)"
-          % (term, found[worst], worst))
-    check(abs(float(last) - 1.5) < 1e-9 and found[last] < 0.02,
-          "%s: the steady profile at %s s within 2 %% (%.4f)" % (term, last, found[last]))
+    start_time, start_error = worst(found, 0.025, 1.0)
+    steady_time, steady_error = worst(found, 1.0, 1.5)
+    print("%s: L2 against the series %.4f at 0.025 s, %.4f at 0.05 s, %.4f at %s s"
+          % (term, found["0.025"], found["0.05"], found[last], last))
+    check(start_error < 0.02, "%s: the start-up within 2 %% of the series at every write to 1 s (worst %.4f at %s s)"
+          % (term, start_error, start_time))
+    check(abs(float(last) - 1.5) < 1e-9 and steady_error < 0.02,
+          "%s: the steady profile within 2 %% at every write from 1 s to 1.5 s (worst %.4f at %s s)"
+          % (term, steady_error, steady_time))
     if term == "laminar":
         coarse = errors(term, 0.01)
         check(coarse["0.05"] > found["0.05"] and coarse[last] > found[last],
