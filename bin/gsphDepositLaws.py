@@ -1,9 +1,10 @@
 """The published scaling laws of a collapsed granular column's deposit, for
 the tutorials' setup and table scripts, so that each script does not carry
-its own copy. The first two are those of the solver's own
-libsrc/postProcessing/DepositLaws and AxisymmetricDepositLaws, which
-surfaceSample writes to deposit.dat (case.collapseTutorials checks that the
-two agree); the rest are used by the scripts only.
+its own copy. Lube et al.'s plane laws are those of the solver's own
+libsrc/postProcessing/DepositLaws, which surfaceSample writes to deposit.dat
+(case.collapseTutorials checks that the two agree), and their axisymmetric
+runout that of AxisymmetricDepositLaws (case.setupScripts holds columnRun's
+tank to the published formula); Lajeunesse et al.'s are used by the scripts only.
 
 Plane (a = h0/l0, a column of length l0 against a back wall):
   Lube, Huppert, Sparks & Freundt 2005, Phys. Rev. E 72, 041301:
