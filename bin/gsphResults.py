@@ -23,12 +23,18 @@ def text(path, made_by):
         _fail("cannot read %s (%s); %s" % (path, e.strerror, made_by))
 
 
-def numbers(path, pattern, made_by):
-    """Every number that pattern's one group matches in the result file at path (^ and $ at each line),
+def strings(path, pattern, made_by):
+    """Every text that pattern's one group matches in the result file at path (^ and $ at each line),
     or exit naming the file and the pattern if none does."""
     found = re.findall(pattern, text(path, made_by), re.MULTILINE)
     if not found:
         _fail("%s has nothing that matches '%s'; %s" % (path, pattern, made_by))
+    return found
+
+
+def numbers(path, pattern, made_by):
+    """Every number that pattern's one group matches in the result file at path, as strings does."""
+    found = strings(path, pattern, made_by)
     try:
         return [float(v) for v in found]
     except ValueError:

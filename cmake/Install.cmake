@@ -10,7 +10,8 @@
 #                                 and granularSPH::granularSPH3D
 #   share/granularSPH/etc/bashrc  the environment file
 #   share/granularSPH/bin/        RunFunctions, CleanFunctions, gsphFields.py, gsphDictionary.py,
-#                                 gsphDepositLaws.py, gsphArguments.py, gsphResults.py
+#                                 gsphDepositLaws.py, gsphArguments.py, gsphResults.py,
+#                                 speedErrorTable
 #   share/granularSPH/tutorials/  the tutorials, without results
 include(CMakePackageConfigHelpers)
 
@@ -35,7 +36,8 @@ install(FILES ${PROJECT_BINARY_DIR}/granularSPHConfig.cmake ${PROJECT_BINARY_DIR
 install(FILES ${PROJECT_SOURCE_DIR}/etc/bashrc DESTINATION ${GSPH_SHARE}/etc)
 install(FILES ${PROJECT_SOURCE_DIR}/bin/RunFunctions ${PROJECT_SOURCE_DIR}/bin/CleanFunctions
     DESTINATION ${GSPH_SHARE}/bin)
-install(PROGRAMS ${PROJECT_SOURCE_DIR}/bin/gsphFields.py DESTINATION ${GSPH_SHARE}/bin)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/bin/gsphFields.py ${PROJECT_SOURCE_DIR}/bin/speedErrorTable
+    DESTINATION ${GSPH_SHARE}/bin)
 install(FILES ${PROJECT_SOURCE_DIR}/bin/gsphDictionary.py ${PROJECT_SOURCE_DIR}/bin/gsphDepositLaws.py
     ${PROJECT_SOURCE_DIR}/bin/gsphArguments.py ${PROJECT_SOURCE_DIR}/bin/gsphResults.py DESTINATION ${GSPH_SHARE}/bin)
 # The tutorials as shipped: every tracked file, none of the results a run
@@ -47,7 +49,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials DESTINATION ${GSPH_SHARE} USE_
     PATTERN "log.*" EXCLUDE
     PATTERN "runs" EXCLUDE
     PATTERN "processor[0-9]*" EXCLUDE
-    PATTERN "spacing0.00*" EXCLUDE
+    PATTERN "spacing0.*" EXCLUDE
     PATTERN "treatmentStudy.run" EXCLUDE
     PATTERN "particleProperties" EXCLUDE
     PATTERN "__pycache__" EXCLUDE

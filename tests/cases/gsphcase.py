@@ -59,7 +59,7 @@ def temporary_case(tutorial, name=None):
     base = tempfile.mkdtemp(prefix="gsph_")
     dest = os.path.join(base, name or os.path.basename(tutorial))
     source = os.path.join(TUTORIALS, tutorial)
-    results = shutil.ignore_patterns("[0-9]*", "VTK", "postProcessing", "log.*", "spacing0.00*", "runs",
+    results = shutil.ignore_patterns("[0-9]*", "VTK", "postProcessing", "log.*", "spacing0.*", "runs",
                                      "processor[0-9]*")
     # Results are skipped in the case folder and in any case folder inside it
     # (a folder with a system/; a reference folder keeps its numbered sample

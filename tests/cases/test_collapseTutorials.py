@@ -4,17 +4,22 @@ granularSPHFoam, surfaceSample (and rsmCompare for a = 3.2). Checks that every
 output exists and is sane: material mass conserved exactly, the front advanced
 beyond l0, the height at the back wall fell (for a = 3.2 and 2.4; for
 a = 0.46 it stays, the top left standing), surfaces sampled at every time,
-plots and VTK written, a static wedge against the back wall at 1/4 and 1 tau_c
-and at 1/4 tau_c the failure line meeting the bed within its bin of the
-gate (the failure starts next to it), the laws surfaceSample holds the deposit against those
-of the scripts' bin/gsphDepositLaws.py (each of their pieces: a = 0.46 the
-small-a runout and height, 2.4 the runout between the two pieces, 3.2 the
-large-a runout); for a = 0.46 the back of the column stays static (the
-largest static wedge of the study) and the surface, sampled in bins of two
-spacings, falls towards the front."""
+plots and VTK written, a static wedge against the back wall at 1/4 and
+1 tau_c and at 1/4 tau_c the failure line meeting the bed within its bin of
+the gate (the failure starts next to it), the laws surfaceSample holds the
+deposit against those of the scripts' bin/gsphDepositLaws.py (each of their
+pieces: a = 0.46 the small-a runout and height, 2.4 the runout between the
+two pieces, 3.2 the large-a runout); for a = 0.46 the back of the column
+stays static (the largest static wedge of the study) and the surface,
+sampled in bins of two spacings, falls towards the front. Then
+RunFunctions' runResolutions (the tutorials' Allrun -fine) on a coarse
+a = 2.4 case: the run at a finer spacing set up and run beside it, both
+compared with the finer, and their speed-against-error table (the finest
+its own reference, RSM zero)."""
 
 import os
 import re
+import subprocess
 
 from gsphcase import *
 import gsphDepositLaws
@@ -155,3 +160,29 @@ for name, (spacing, l0, h0) in CASES.items():
                   % (label, " ".join(words), added[:3], changed[:3]))
         with open(sample_dict, "w") as f:
             f.write(settings)
+
+# RunFunctions' runResolutions, as `Allrun -fine` calls it after its own run: the a = 2.4 case at 8 mm
+# (runApplication, as Allrun runs it) and again at 6 mm,
+# each to 3.2 tau_c, both against the finer by rsmCompare at 1, 2, 3 tau_c and final, and the table:
+# the finest run's RSM is zero at every time (it is its own reference), the coarser one's is not.
+case = temporary_case("granularDamBreak/a2.4", "a2.4resolutions")
+tau_c = (0.1344 / 9.81) ** 0.5
+set_entry(case, "system/particleGenDict", "spacing", "0.008")
+set_entry(case, "system/controlDict", "endTime", "%.6f" % (3.2 * tau_c))
+set_entry(case, "system/controlDict", "writeVtk", "no")
+set_entry(case, "system/surfaceSampleDict", "snapshotTimes", "(%.6f)" % tau_c)
+proc = subprocess.run(["bash", "-c", '. "%s/bin/RunFunctions" && runApplication particleGen '
+                       '&& runApplication granularSPHFoam && runApplication surfaceSample -noPlots '
+                       '&& runResolutions 0.006' % ROOT], cwd=case, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+out = proc.stdout.decode(errors="replace")
+table = os.path.join(case, "postProcessing", "speedErrorTable.dat")
+rows = {l.split()[0]: l.split() for l in open(table) if not l.startswith("#")} if os.path.isfile(table) else {}
+check(proc.returncode == 0 and set(rows) == {".", "spacing0.006"},
+      "runResolutions 0.006: the case and spacing0.006 in the table (%s)" % out.strip()[-200:])
+if rows:
+    check(rows["spacing0.006"][7:11] == ["0.0000"] * 4 and all(float(v) > 0 for v in rows["."][7:11]),
+          "runResolutions: the finest run is its own reference (RSM %s), the 8 mm run is not (%s)"
+          % (" ".join(rows["spacing0.006"][7:11]), " ".join(rows["."][7:11])))
+    check(float(rows["spacing0.006"][1]) > float(rows["."][1]),
+          "runResolutions: the 6 mm run has more particles (%s) than the 8 mm one (%s)"
+          % (rows["spacing0.006"][1], rows["."][1]))
