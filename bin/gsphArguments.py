@@ -3,8 +3,8 @@ exits naming the script, the argument and what it takes, before the script
 makes anything."""
 
 import math
-import os
-import sys
+
+from gsphFailure import fail
 
 
 def positive(name, text):
@@ -14,5 +14,5 @@ def positive(name, text):
     except ValueError:
         value = -1.0
     if not 0 < value < math.inf:
-        sys.exit("%s: %s is a positive number, found '%s'" % (os.path.basename(sys.argv[0]) or "python", name, text))
+        fail("%s is a positive number, found '%s'" % (name, text))
     return value

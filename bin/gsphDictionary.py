@@ -6,14 +6,9 @@ follows ';', '{' or '}'), so a word inside another entry's value is never
 taken for a key; comments (// and /* */) are never read. Every failure exits
 naming the script, the file and the key, block or pattern."""
 
-import os
 import re
-import sys
 
-
-def _fail(message):
-    """Exit with message, prefixed by the running script's name."""
-    sys.exit("%s: %s" % (os.path.basename(sys.argv[0]) or "python", message))
+from gsphFailure import fail
 
 
 def _read(path):
@@ -22,7 +17,7 @@ def _read(path):
         with open(path) as f:
             return f.read()
     except OSError as e:
-        _fail("cannot read %s (%s)" % (path, e.strerror))
+        fail("cannot read %s (%s)" % (path, e.strerror))
 
 
 def _write(path, content):
@@ -31,7 +26,7 @@ def _write(path, content):
         with open(path, "w") as f:
             f.write(content)
     except OSError as e:
-        _fail("cannot write %s (%s)" % (path, e.strerror))
+        fail("cannot write %s (%s)" % (path, e.strerror))
 
 
 def _blank_comments(content):
@@ -50,13 +45,13 @@ def _block_span(code, name, path):
     (nested blocks included)."""
     m = re.search(_statement(name) + r"\s*\{", code, re.MULTILINE)
     if not m:
-        _fail("%s: no block '%s'" % (path, name))
+        fail("%s: no block '%s'" % (path, name))
     depth = 0
     for k in range(m.end() - 1, len(code)):
         depth += {"{": 1, "}": -1}.get(code[k], 0)
         if depth == 0:
             return m.end(), k
-    _fail("%s: block '%s' is not closed" % (path, name))
+    fail("%s: block '%s' is not closed" % (path, name))
 
 
 def text(path):
@@ -80,7 +75,7 @@ def entry(path, key, within=None, required=True):
     if not m:
         if not required:
             return None
-        _fail("%s: no entry '%s'%s" % (path, key, " in block '%s'" % within if within else ""))
+        fail("%s: no entry '%s'%s" % (path, key, " in block '%s'" % within if within else ""))
     return m.group(1)
 
 
@@ -90,7 +85,7 @@ def number(path, key, within=None):
     try:
         return float(value)
     except ValueError:
-        _fail("%s: entry '%s' is '%s', not a number" % (path, key, value))
+        fail("%s: entry '%s' is '%s', not a number" % (path, key, value))
 
 
 def vector(path, key, within=None):
@@ -100,7 +95,7 @@ def vector(path, key, within=None):
     try:
         return [float(v) for v in m.group(1).split()]
     except (AttributeError, ValueError):
-        _fail("%s: entry '%s' is '%s', not a list of numbers" % (path, key, value))
+        fail("%s: entry '%s' is '%s', not a list of numbers" % (path, key, value))
 
 
 def set_entry(path, key, value):
@@ -120,5 +115,5 @@ def edit(path, pattern, replacement):
     matching newlines) in the file at path; exit if there is none."""
     new, count = re.subn(pattern, replacement, _read(path), count=1, flags=re.MULTILINE | re.DOTALL)
     if count != 1:
-        _fail("%r not found in %s" % (pattern, path))
+        fail("%r not found in %s" % (pattern, path))
     _write(path, new)

@@ -12,7 +12,8 @@ and the front of a deposit sampled as tops in bins of one spacing
 import array
 import os
 import re
-import sys
+
+from gsphFailure import fail
 
 
 def times(case):
@@ -76,7 +77,7 @@ def material(fields, name):
     field (or type) ends the script naming it, not with a traceback."""
     for needed in (name, "type"):
         if needed not in fields:
-            sys.exit("%s: the time directory has no field '%s'" % (os.path.basename(sys.argv[0]), needed))
+            fail("the time directory has no field '%s'" % needed)
     return [v for v, t in zip(fields[name], fields["type"]) if t == 0]
 
 

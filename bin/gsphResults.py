@@ -4,14 +4,9 @@ the tutorials' table scripts, so that each script does not carry its own
 reader. A missing file, or one without what a pattern asks for, exits
 naming the script, the file and the pattern, and what makes the file."""
 
-import os
 import re
-import sys
 
-
-def _fail(message):
-    """Exit with message, prefixed by the running script's name."""
-    sys.exit("%s: %s" % (os.path.basename(sys.argv[0]) or "python", message))
+from gsphFailure import fail
 
 
 def text(path, made_by):
@@ -20,7 +15,7 @@ def text(path, made_by):
         with open(path) as f:
             return f.read()
     except OSError as e:
-        _fail("cannot read %s (%s); %s" % (path, e.strerror, made_by))
+        fail("cannot read %s (%s); %s" % (path, e.strerror, made_by))
 
 
 def strings(path, pattern, made_by):
@@ -28,7 +23,7 @@ def strings(path, pattern, made_by):
     or exit naming the file and the pattern if none does."""
     found = re.findall(pattern, text(path, made_by), re.MULTILINE)
     if not found:
-        _fail("%s has nothing that matches '%s'; %s" % (path, pattern, made_by))
+        fail("%s has nothing that matches '%s'; %s" % (path, pattern, made_by))
     return found
 
 
@@ -38,7 +33,7 @@ def numbers(path, pattern, made_by):
     try:
         return [float(v) for v in found]
     except ValueError:
-        _fail("%s: '%s' matches '%s', which is not a number" % (path, pattern, found[0]))
+        fail("%s: '%s' matches '%s', which is not a number" % (path, pattern, found[0]))
 
 
 def number(path, pattern, made_by):
