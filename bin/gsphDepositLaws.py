@@ -1,10 +1,10 @@
 """The published scaling laws of a collapsed granular column's deposit, for
-the tutorials' setup and table scripts, so that each script does not carry
-its own copy. Lube et al.'s plane laws are those of the solver's own
+the tutorials' setup and table scripts and their figures (bin/depositLawCurves
+samples them for gnuplot), so that each does not carry its own copy. Lube et al.'s plane laws are those of the solver's own
 libsrc/postProcessing/DepositLaws, which surfaceSample writes to deposit.dat
-(case.collapseTutorials checks that the two agree), and their axisymmetric
-runout that of AxisymmetricDepositLaws (case.setupScripts holds columnRun's
-tank to the published formula); Lajeunesse et al.'s are used by the scripts only.
+(case.collapseTutorials checks that the two agree), and the axisymmetric
+ones those of AxisymmetricDepositLaws (case.threeDimensions checks that
+those agree); Lajeunesse et al.'s plane laws are used by the scripts only.
 
 Plane (a = h0/l0, a column of length l0 against a back wall):
   Lube, Huppert, Sparks & Freundt 2005, Phys. Rev. E 72, 041301:
@@ -19,7 +19,10 @@ Plane (a = h0/l0, a column of length l0 against a back wall):
       taken continuous at 0.7, 0.7^(2/3) a^(1/3)).
 Axisymmetric (a = h0/R0, a cylinder of radius R0):
   Lube, Huppert, Sparks & Hallworth 2004, J. Fluid Mech. 508 (abstract):
-      (R - R0)/R0 = 1.24 a (a < 1.7), 1.6 a^(1/2) above."""
+      (R - R0)/R0 = 1.24 a (a < 1.7), 1.6 a^(1/2) above;
+  Lajeunesse, Mangeney-Castelnau & Vilotte 2004, Phys. Fluids 16:
+      H/R0 = a (a <= 0.74), 0.74 above (as secondary sources give it;
+      AxisymmetricDepositLaws.H says which)."""
 
 
 def _positive(a):
@@ -57,3 +60,8 @@ def lajeunesse_height(a):
 def lube_axisymmetric_runout(a):
     """(R - R0)/R0 of Lube et al. 2004 at aspect ratio a = h0/R0."""
     return 1.24 * a if _positive(a) < 1.7 else 1.6 * a ** 0.5
+
+
+def lajeunesse_axisymmetric_height(a):
+    """H/R0 of Lajeunesse et al. 2004 at aspect ratio a = h0/R0."""
+    return a if _positive(a) <= 0.74 else 0.74

@@ -11,7 +11,7 @@
 #   share/granularSPH/etc/bashrc  the environment file
 #   share/granularSPH/bin/        RunFunctions, CleanFunctions, gsphFields.py, gsphDictionary.py,
 #                                 gsphDepositLaws.py, gsphArguments.py, gsphResults.py,
-#                                 speedErrorTable
+#                                 gsphFailure.py, speedErrorTable, depositLawCurves
 #   share/granularSPH/tutorials/  the tutorials, without results
 include(CMakePackageConfigHelpers)
 
@@ -37,9 +37,10 @@ install(FILES ${PROJECT_SOURCE_DIR}/etc/bashrc DESTINATION ${GSPH_SHARE}/etc)
 install(FILES ${PROJECT_SOURCE_DIR}/bin/RunFunctions ${PROJECT_SOURCE_DIR}/bin/CleanFunctions
     DESTINATION ${GSPH_SHARE}/bin)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/bin/gsphFields.py ${PROJECT_SOURCE_DIR}/bin/speedErrorTable
-    DESTINATION ${GSPH_SHARE}/bin)
+    ${PROJECT_SOURCE_DIR}/bin/depositLawCurves DESTINATION ${GSPH_SHARE}/bin)
 install(FILES ${PROJECT_SOURCE_DIR}/bin/gsphDictionary.py ${PROJECT_SOURCE_DIR}/bin/gsphDepositLaws.py
-    ${PROJECT_SOURCE_DIR}/bin/gsphArguments.py ${PROJECT_SOURCE_DIR}/bin/gsphResults.py DESTINATION ${GSPH_SHARE}/bin)
+    ${PROJECT_SOURCE_DIR}/bin/gsphArguments.py ${PROJECT_SOURCE_DIR}/bin/gsphResults.py
+    ${PROJECT_SOURCE_DIR}/bin/gsphFailure.py DESTINATION ${GSPH_SHARE}/bin)
 # The tutorials as shipped: every tracked file, none of the results a run
 # leaves in the source tree (the same patterns as .gitignore).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tutorials DESTINATION ${GSPH_SHARE} USE_SOURCE_PERMISSIONS

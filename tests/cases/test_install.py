@@ -64,7 +64,8 @@ def main():
                  "share/granularSPH/bin/RunFunctions", "share/granularSPH/bin/CleanFunctions",
                  "share/granularSPH/bin/gsphFields.py", "share/granularSPH/bin/gsphDictionary.py",
                  "share/granularSPH/bin/gsphDepositLaws.py", "share/granularSPH/bin/gsphArguments.py",
-                 "share/granularSPH/bin/gsphResults.py", "share/granularSPH/bin/speedErrorTable",
+                 "share/granularSPH/bin/gsphResults.py", "share/granularSPH/bin/gsphFailure.py",
+                 "share/granularSPH/bin/speedErrorTable", "share/granularSPH/bin/depositLawCurves",
                  "share/granularSPH/tutorials/granularDamBreak/a3.2/Allrun",
                  "share/granularSPH/tutorials/granularDamBreak/a3.2/reference/surfaceSample/deposit.dat"):
         check(os.path.exists(os.path.join(prefix, path)), "installed %s" % path)

@@ -42,7 +42,13 @@
    2005 at a = 3.2 from bin/gsphDepositLaws.py; the column's from
    deposit.dat), and a run without deposit.dat, or a deposit.dat without an
    entry, exits naming the file and the entry (bin/gsphResults.py), with no
-   traceback."""
+   traceback;
+9. bin/depositLawCurves samples the laws over the range asked, each break
+   point from both sides (Lajeunesse et al.'s runout jump at a = 3 drawn as
+   a jump), the exponents of Balmforth & Kerswell through Lube et al.'s
+   runout at a = 3.2, and refuses an unknown kind or a bad range naming what
+   it takes; the sweep's and the axisymmetric tutorial's gnuplot figures
+   draw those curves beside a table's rows without a gnuplot error."""
 
 import glob
 import math
@@ -257,6 +263,60 @@ def table_scripts(top):
           % out.strip()[-160:])
 
 
+def law_curves(kind, low, high):
+    """The rows (lists of floats) that depositLawCurves prints for kind over [low, high]."""
+    code, out = script(os.path.join(ROOT, "bin", "depositLawCurves"), kind, low, high)
+    check(code == 0, "depositLawCurves %s %g %g: exit 0 (%s)" % (kind, low, high, out.strip()[-160:]))
+    return [[float(v) for v in l.split()] for l in out.splitlines() if not l.startswith("#")]
+
+
+def figure(script_name, tutorial, tables, top):
+    """Run a tutorial's gnuplot script in a postProcessing folder holding tables {file: text}; the png's size."""
+    folder = os.path.join(top, tutorial + "Figure", "postProcessing")
+    os.makedirs(folder)
+    for name, text in tables.items():
+        with open(os.path.join(folder, name), "w") as f:
+            f.write(text)
+    proc = subprocess.run(["gnuplot", os.path.join(TUTORIALS, "granularDamBreak", tutorial, script_name)],
+                          cwd=folder, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    out = proc.stdout.decode(errors="replace")
+    png = os.path.join(folder, script_name.replace(".gp", ".png"))
+    check(proc.returncode == 0 and "error" not in out.lower() and os.path.isfile(png) and os.path.getsize(png) > 0,
+          "%s/%s: drawn from %s without an error (%s)" % (tutorial, script_name, " ".join(tables), out.strip()[-200:]))
+
+
+def deposit_law_figures(top):
+    """depositLawCurves over a range: its a axis, its break points, its Balmforth & Kerswell lines, its
+    refusals; the sweep's and the axisymmetric tutorial's figures drawn from its curves and their tables."""
+    rows = law_curves("plane", 0.4, 15)
+    a = [r[0] for r in rows]
+    check(a[0] == 0.4 and a[-1] == 15 and a == sorted(a) and len(rows) >= 200 and all(len(r) == 7 for r in rows),
+          "plane: %d rows of 7 columns, a rising from 0.4 to 15" % len(rows))
+    at_three = [r[3] for r in rows if abs(r[0] - 3) < 1e-6]
+    check(len(at_three) == 2 and abs(at_three[0] - 5.4) < 1e-6 and abs(at_three[1] - 2.3 * 3 ** (2 / 3)) < 1e-6,
+          "plane: Lajeunesse's runout jump at a = 3 drawn from both sides, 1.8 a then 2.3 a^(2/3) (%s)" % at_three)
+    through = 1.9 * 3.2 ** (2 / 3)
+    check(all(abs(r[5] - through * (r[0] / 3.2) ** 0.9) < 1e-6 * r[5]
+              and abs(r[6] - through * (r[0] / 3.2) ** 0.65) < 1e-6 * r[6] for r in rows),
+          "plane: the slopes 0.9 and 0.65 drawn through Lube's runout at a = 3.2 (%.4f)" % through)
+    rows = law_curves("axisymmetric", 0.3, 6)
+    check(all(len(r) == 3 for r in rows) and [r[2] for r in rows if r[0] > 0.74] == [0.74] * sum(r[0] > 0.74 for r in rows)
+          and any(abs(r[0] - 0.74) < 1e-6 for r in rows),
+          "axisymmetric: 3 columns, Lajeunesse's height standing at 0.74 above a = 0.74, the break point drawn")
+    for args, named in ((("sideways", "1", "2"), "plane axisymmetric"), (("plane", "0", "2"), "A_MIN"),
+                        (("plane", "3", "2"), "below A_MAX"), (("plane", "1"), "usage")):
+        code, out = script(os.path.join(ROOT, "bin", "depositLawCurves"), *args)
+        check(code == 1 and named in out and "Traceback" not in out,
+              "depositLawCurves %s: refused naming %s (%s)" % (" ".join(args), named, out.strip()[-160:]))
+    for tutorial, table, kind, low, high, gp, data, run in (
+            ("aspectRatioSweep", "sweepTable", "plane", 0.4, 15, "sweep.gp", "sweep.dat", "channel_a3.2_s0.004"),
+            ("axisymmetricColumn", "columnTable", "axisymmetric", 0.3, 6, "columns.gp", "columns.dat", "axisymmetric")):
+        code, rows = script(os.path.join(TUTORIALS, "granularDamBreak", tutorial, table), os.path.join(top, run))
+        code_laws, laws = script(os.path.join(ROOT, "bin", "depositLawCurves"), kind, low, high)
+        check(code == 0 and code_laws == 0, "%s and depositLawCurves %s: exit 0" % (table, kind))
+        figure(gp, tutorial, {data: rows, "laws.dat": laws}, top)
+
+
 def half_channel(run, case, model):
     """Set up wallFrictionRun's half channel MODEL at 24.8 deg in case; return its particleGenDict
     and the upper corners of its tank and column."""
@@ -394,6 +454,7 @@ def main():
     chute_run(top)
     wall_friction_run(top)
     table_scripts(top)
+    deposit_law_figures(top)
     shutil.rmtree(top, ignore_errors=True)
 
 

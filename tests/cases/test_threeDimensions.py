@@ -16,7 +16,9 @@
    reads its surface as the whole tank's;
 3. the axisymmetric quarter column (two symmetry planes) is deterministic
    over thread counts and restarts bit for bit, and a run through the plane
-   leaves no particle on the mirrored side."""
+   leaves no particle on the mirrored side; the axisymmetric laws that
+   surfaceSample writes for it (its AxisymmetricDepositLaws) are the scripts'
+   (bin/gsphDepositLaws.py), which the tutorial's figure draws."""
 
 import math
 import os
@@ -29,6 +31,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from gsphcase import (TUTORIALS, case_folder, check, copy_case, hydrostatic_error, material, read_time,  # noqa: E402
                       replace_texts, run, same_time_directory, set_entry, times)
 from gsphFields import thickness_front  # noqa: E402
+import gsphDepositLaws  # noqa: E402
 
 os.environ.setdefault("OMP_WAIT_POLICY", "passive")
 CONTROL = "system/controlDict"
@@ -193,6 +196,16 @@ def determinism_and_restart():
         start = max(math.hypot(x, y) for x, y, _ in material(read_time(one, "0"), "position"))
         now = max(math.hypot(x, y) for x, y, _ in pos)
         check(now > start, "the column has started to spread (outermost radius %.4f m, %.4f m at 0)" % (now, start))
+        set_entry(one, "system/surfaceSampleDict", "snapshotTimes", "()")  # beyond this short run
+        run("surfaceSample", one, "-noPlots")
+        deposit = open(os.path.join(one, "postProcessing", "surfaceSample", "deposit.dat")).read()
+        a = float(re.search(r"a = h0/R0 = (\S+)", deposit).group(1))
+        for quantity, law in (("runout", gsphDepositLaws.lube_axisymmetric_runout),
+                              ("height", gsphDepositLaws.lajeunesse_axisymmetric_height)):
+            written = float(re.search(r"^%s \S+ (\S+)" % quantity, deposit, re.MULTILINE).group(1))
+            check(abs(written - law(a)) <= 1e-5 * law(a),
+                  "the axisymmetric %s law surfaceSample wrote (%g) is gsphDepositLaws' (%g) at a = %g"
+                  % (quantity, written, law(a), a))
 
 
 dispatch_and_mismatch()
