@@ -11,11 +11,14 @@ deposit against those of the scripts' bin/gsphDepositLaws.py (each of their
 pieces: a = 0.46 the small-a runout and height, 2.4 the runout between the
 two pieces, 3.2 the large-a runout); for a = 0.46 the back of the column
 stays static (the largest static wedge of the study) and the surface,
-sampled in bins of two spacings, falls towards the front. Then
-RunFunctions' runResolutions (the tutorials' Allrun -fine) on a coarse
-a = 2.4 case: the run at a finer spacing set up and run beside it, both
-compared with the finer, and their speed-against-error table (the finest
-its own reference, RSM zero)."""
+sampled in bins of two spacings, falls towards the front; rsmCompare's
+name puts a comparison's results in a folder of their own, and a name that
+is not a folder's is refused. Then RunFunctions' runResolutions (the
+tutorials' Allrun -fine) on a coarse a = 2.4 case: the run at a finer
+spacing set up and run beside it, both compared with the finer (in
+postProcessing/rsmCompareFinest, not the case's own rsmCompare), and their
+speed-against-error table (the finest its own reference, RSM zero); called
+again, it keeps the finished run and writes the same table."""
 
 import os
 import re
@@ -134,6 +137,23 @@ for name, (spacing, l0, h0) in CASES.items():
                     .replace("times       (1 final);", "times       (1);"))
         out = run("rsmCompare", case, "-noPlots", expect=1)
         check("zero at every station" in out and zero in out, "a3.2: rsmCompare names the all-zero reference's file")
+        # A comparison's name puts its results in a folder of their own; a name that is not a folder's is refused.
+        for bad in ("../elsewhere", "..", ""):
+            with open(rsm_dict, "w") as f:
+                f.write(rsm_settings + 'name "%s";\n' % bad)
+            before = snapshot(os.path.join(case, "postProcessing"))
+            out = run("rsmCompare", case, "-noPlots", expect=1)
+            check("'name'" in out and "line" in out and rsm_dict in out
+                  and snapshot(os.path.join(case, "postProcessing")) == before,
+                  "a3.2: rsmCompare refuses the name '%s' naming the file, line and key, and writes nothing" % bad)
+        with open(rsm_dict, "w") as f:
+            f.write(rsm_settings + "name againstReference;\n")
+        first = open(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")).read()
+        run("rsmCompare", case, "-noPlots")
+        named = os.path.join(case, "postProcessing", "againstReference", "rsmTable.dat")
+        check(os.path.isfile(named) and open(named).read() == first
+              and open(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")).read() == first,
+              "a3.2: rsmCompare named againstReference writes the same table there and leaves rsmCompare's as it was")
         with open(rsm_dict, "w") as f:
             f.write(rsm_settings)
         # surfaceSample refuses, before it writes anything: a bin width of no use, a snapshot
@@ -186,3 +206,15 @@ if rows:
     check(float(rows["spacing0.006"][1]) > float(rows["."][1]),
           "runResolutions: the 6 mm run has more particles (%s) than the 8 mm one (%s)"
           % (rows["spacing0.006"][1], rows["."][1]))
+    check(os.path.isfile(os.path.join(case, "spacing0.006", "postProcessing", "rsmCompareFinest", "rsmTable.dat"))
+          and not os.path.exists(os.path.join(case, "postProcessing", "rsmCompare")),
+          "runResolutions: the comparisons with the finest run in postProcessing/rsmCompareFinest, the case's "
+          "own rsmCompare folder left alone")
+    # Called again (a study that resumes): the finished 6 mm run is kept, the table made again is the same.
+    solver_log = os.path.join(case, "spacing0.006", "log.granularSPHFoam")
+    stamp, first = os.stat(solver_log).st_mtime_ns, open(table).read()
+    proc = subprocess.run(["bash", "-c", '. "%s/bin/RunFunctions" && runResolutions 0.006' % ROOT], cwd=case,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    out = proc.stdout.decode(errors="replace")
+    check(proc.returncode == 0 and os.stat(solver_log).st_mtime_ns == stamp and open(table).read() == first,
+          "runResolutions again: the finished run kept (not rerun), the same table (%s)" % out.strip()[-200:])

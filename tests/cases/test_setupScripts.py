@@ -30,7 +30,7 @@
    the next cm, the gate at l0, writes every tau_c/4 and 10 tau_c of end
    time of that column, and a column taller than the tutorial's or too
    long for its runout to fit the tank is refused, no folder made;
-6. every tutorial's Allrun refuses an option it does not take, and
+6. every tutorial's Allrun (and the treatment study) refuses an option it does not take, and
    channel3D's a bad angle after a good one, or a bad spacing after a
    good one or a bad or too tall column (-halfWidth), before it runs or writes
    anything, and prints its usage for -help; every Allclean refuses an
@@ -426,6 +426,16 @@ def allrun_options(top):
             code, out = shell(clean, "--dry-run")
             check(code == 1 and "takes no arguments" in out and snapshot(copy) == before,
                   "%s --dry-run: refused, nothing removed" % os.path.relpath(os.path.join(folder, "Allclean"), TUTORIALS))
+    # The treatment study (a script beside the collapses, not an Allrun) refuses as they do, before it makes its folder.
+    study = os.path.join(top, "scripts", "treatmentStudy")
+    shutil.copy(os.path.join(TUTORIALS, "granularDamBreak", "treatmentStudy"), study)
+    for args, code_expected, named in ((("-bogus",), 1, "unknown option '-bogus'"), (("-help",), 0, "-resolutions"),
+                                       (("one", "two"), 1, "one FOLDER at most")):
+        code, out = shell(study, *args)
+        check(code == code_expected and named in out and not os.path.exists(os.path.join(top, "scripts", "treatmentStudy.run"))
+              and not os.path.exists(os.path.join(top, "scripts", "one")),
+              "treatmentStudy %s: exit %d naming %s, no folder made (%s)" % (" ".join(args), code_expected, named,
+                                                                            out.strip()[-160:]))
     # The top-level Allrun checks its option before it builds or cleans anything.
     code, out = shell(os.path.join(ROOT, "Allrun"), "-bogus")
     check(code == 1 and "unknown option '-bogus'" in out and "Allwmake" not in out and "Building" not in out,

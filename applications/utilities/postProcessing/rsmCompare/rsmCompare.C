@@ -12,14 +12,16 @@
 //     runs        (. "../coarse");  // case folders; default: this case
 //     times       (1 2 3 final);    // in tau_c; default (1 2 3 final) with reference,
 //                                   // the keys of references otherwise
+//     name        rsmCompare;       // where the results go (default rsmCompare), so that
+//                                   // comparisons with other references keep their own
 // Paths are relative to this case. A time picks the nearest written time of a
 // run (of the reference folder), with tau_c = sqrt(h0/|g|) of that run (of this
 // case) as surfaceSample has it; 'final' picks the latest. A time beyond the
 // last written one (by more than half the last write interval) is an error,
 // unless the run had come to rest by then. Each run must have
-// been sampled by surfaceSample. Writes postProcessing/rsmCompare/rsmTable.dat,
+// been sampled by surfaceSample. Writes postProcessing/<name>/rsmTable.dat,
 // the heights at the reference stations in stations_<time>.dat and, unless
-// -noPlots, postProcessing/plots/rsm_<time>.png with its gnuplot script.
+// -noPlots, postProcessing/plots/<name>_<time>.png with its gnuplot script.
 
 #include "core/Application.H"
 #include "core/FatalError.H"
@@ -42,6 +44,25 @@ namespace fs = std::filesystem;
 
 namespace
 {
+
+//- The name of the comparison (rsmCompare by default): a folder name of letters, digits, '_', '-'
+//- and '.', not made of dots alone; error at the entry otherwise.
+std::string readName(const Dictionary& dict)
+{
+    const std::string name = dict.getOrDefault<std::string>("name", "rsmCompare");
+    const bool word = !name.empty() && name.find_first_not_of(
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.") == std::string::npos;
+    if (!word || name.find_first_not_of('.') == std::string::npos)
+    {
+        throw FatalError
+        (
+            "expected a folder name (letters, digits, '_', '-', '.') for the comparison's results"
+            " in postProcessing/, found '" + name + "'",
+            dict.where("name")
+        );
+    }
+    return name;
+}
 
 //- The times of the table: times, or by default (1 2 3 final) with a reference folder
 //- and the keys of references otherwise; error at the entry for a bad or empty list.
@@ -233,7 +254,8 @@ int main(int argc, char** argv)
             const fs::path caseDir = app.caseDir();
             const Dictionary dict =
                 Dictionary::readFile(caseDir/app.options()["dict"].as<std::string>());
-            dict.checkKeys({"reference", "references", "runs", "times"});
+            dict.checkKeys({"reference", "references", "runs", "times", "name"});
+            const std::string name = readName(dict);
             if (dict.found("reference") == dict.found("references"))
             {
                 throw FatalError
@@ -282,7 +304,7 @@ int main(int argc, char** argv)
             }
 
             const std::string table = tableText(referenceName, tauC, times, references, runs);
-            const fs::path outDir = caseDir/"postProcessing/rsmCompare";
+            const fs::path outDir = caseDir/"postProcessing"/name;
             fs::create_directories(outDir);
             AtomicDirectory::writeFileAtomic(outDir/"rsmTable.dat", table);
             std::cout << table << "\nWrote " << (outDir/"rsmTable.dat").string() << "\n";
@@ -296,7 +318,7 @@ int main(int argc, char** argv)
                     outDir/("stations_" + times[c].label + ".dat"), stationsText(c, times, references, runs)
                 );
                 if (app.options().count("noPlots")) continue;
-                const fs::path png = gnuplot.plot("rsm_" + times[c].label, plotScript(c, times, references, runs));
+                const fs::path png = gnuplot.plot(name + "_" + times[c].label, plotScript(c, times, references, runs));
                 std::cout << "Wrote " << png.string() << "\n";
             }
             std::cout << "\n" << app.timesLine() << "\n\nEnd\n";
