@@ -1,10 +1,11 @@
 """The published scaling laws of a collapsed granular column's deposit, for
 the tutorials' setup and table scripts and their figures (bin/depositLawCurves
-samples them for gnuplot), so that each does not carry its own copy. Lube et al.'s plane laws are those of the solver's own
+samples them for gnuplot), so that each does not carry its own copy. Lube et
+al.'s plane laws are those of the solver's own
 libsrc/postProcessing/DepositLaws, which surfaceSample writes to deposit.dat
 (case.collapseTutorials checks that the two agree), and the axisymmetric
-ones those of AxisymmetricDepositLaws (case.threeDimensions checks that
-those agree); Lajeunesse et al.'s plane laws are used by the scripts only.
+ones those of AxisymmetricDepositLaws (case.threeDimensions checks both at
+a = 2); Lajeunesse et al.'s plane laws are used by the scripts only.
 
 Plane (a = h0/l0, a column of length l0 against a back wall):
   Lube, Huppert, Sparks & Freundt 2005, Phys. Rev. E 72, 041301:
@@ -25,6 +26,18 @@ Axisymmetric (a = h0/R0, a cylinder of radius R0):
       AxisymmetricDepositLaws.H says which)."""
 
 
+# The aspect ratios where each law changes its piece.
+LUBE_RUNOUT_BREAKS = (1.8, 2.8)
+LUBE_HEIGHT_BREAK = 1.15
+LAJEUNESSE_RUNOUT_BREAK = 3.0
+LAJEUNESSE_HEIGHT_BREAK = 0.7
+LUBE_AXISYMMETRIC_RUNOUT_BREAK = 1.7
+LAJEUNESSE_AXISYMMETRIC_HEIGHT_BREAK = 0.74
+# Every break of the plane laws and of the axisymmetric ones (where a figure must sample them).
+PLANE_BREAKS = LUBE_RUNOUT_BREAKS + (LUBE_HEIGHT_BREAK, LAJEUNESSE_RUNOUT_BREAK, LAJEUNESSE_HEIGHT_BREAK)
+AXISYMMETRIC_BREAKS = (LUBE_AXISYMMETRIC_RUNOUT_BREAK, LAJEUNESSE_AXISYMMETRIC_HEIGHT_BREAK)
+
+
 def _positive(a):
     """a, or a ValueError unless it is a positive aspect ratio."""
     if not a > 0:
@@ -34,34 +47,37 @@ def _positive(a):
 
 def lube_runout(a):
     """(L - l0)/l0 of Lube et al. 2005 at aspect ratio a."""
-    if _positive(a) <= 1.8:
+    low, high = LUBE_RUNOUT_BREAKS
+    if _positive(a) <= low:
         return 1.2 * a
-    if a >= 2.8:
+    if a >= high:
         return 1.9 * a ** (2.0 / 3.0)
-    small, large = 1.2 * 1.8, 1.9 * 2.8 ** (2.0 / 3.0)
-    return small + (large - small) * (a - 1.8) / (2.8 - 1.8)
+    small, large = 1.2 * low, 1.9 * high ** (2.0 / 3.0)
+    return small + (large - small) * (a - low) / (high - low)
 
 
 def lube_height(a):
     """H/l0 of Lube et al. 2005 at aspect ratio a."""
-    return a if _positive(a) <= 1.15 else a ** 0.4
+    return a if _positive(a) <= LUBE_HEIGHT_BREAK else a ** 0.4
 
 
 def lajeunesse_runout(a):
     """(L - l0)/l0 of Lajeunesse et al. 2005 (prefactors of Lagree et al. 2011) at aspect ratio a."""
-    return 1.8 * a if _positive(a) < 3 else 2.3 * a ** (2.0 / 3.0)
+    return 1.8 * a if _positive(a) < LAJEUNESSE_RUNOUT_BREAK else 2.3 * a ** (2.0 / 3.0)
 
 
 def lajeunesse_height(a):
-    """H/l0 of Lajeunesse et al. 2005, continuous at a = 0.7, at aspect ratio a."""
-    return a if _positive(a) < 0.7 else 0.7 ** (2.0 / 3.0) * a ** (1.0 / 3.0)
+    """H/l0 of Lajeunesse et al. 2005, continuous at its break, at aspect ratio a."""
+    b = LAJEUNESSE_HEIGHT_BREAK
+    return a if _positive(a) < b else b ** (2.0 / 3.0) * a ** (1.0 / 3.0)
 
 
 def lube_axisymmetric_runout(a):
     """(R - R0)/R0 of Lube et al. 2004 at aspect ratio a = h0/R0."""
-    return 1.24 * a if _positive(a) < 1.7 else 1.6 * a ** 0.5
+    return 1.24 * a if _positive(a) < LUBE_AXISYMMETRIC_RUNOUT_BREAK else 1.6 * a ** 0.5
 
 
 def lajeunesse_axisymmetric_height(a):
     """H/R0 of Lajeunesse et al. 2004 at aspect ratio a = h0/R0."""
-    return a if _positive(a) <= 0.74 else 0.74
+    b = LAJEUNESSE_AXISYMMETRIC_HEIGHT_BREAK
+    return a if _positive(a) <= b else b

@@ -123,8 +123,9 @@ for name, (spacing, l0, h0) in CASES.items():
               "a3.2: rsmCompare refuses times the run did not reach, and writes nothing")
         set_entry(case, "system/rsmCompareDict", "times", "(1 final)")
         out = run("rsmCompare", case)
-        check(os.path.isfile(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")),
-              "a3.2: rsmCompare wrote its table")
+        check(os.path.isfile(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat"))
+              and os.path.isfile(os.path.join(case, "postProcessing", "plots", "rsmCompare_1.png")),
+              "a3.2: rsmCompare wrote its table and its overlay at 1 tau_c (plots/rsmCompare_1.png)")
         # A measured reference that is zero everywhere: the RSM is undefined, and the error names its file.
         zero = os.path.join(case, "zero.dat")
         with open(zero, "w") as f:
@@ -138,7 +139,7 @@ for name, (spacing, l0, h0) in CASES.items():
         out = run("rsmCompare", case, "-noPlots", expect=1)
         check("zero at every station" in out and zero in out, "a3.2: rsmCompare names the all-zero reference's file")
         # A comparison's name puts its results in a folder of their own; a name that is not a folder's is refused.
-        for bad in ("../elsewhere", "..", ""):
+        for bad in ("../elsewhere", "..", "", "surfaceSample", "plots"):
             with open(rsm_dict, "w") as f:
                 f.write(rsm_settings + 'name "%s";\n' % bad)
             before = snapshot(os.path.join(case, "postProcessing"))
@@ -147,13 +148,13 @@ for name, (spacing, l0, h0) in CASES.items():
                   and snapshot(os.path.join(case, "postProcessing")) == before,
                   "a3.2: rsmCompare refuses the name '%s' naming the file, line and key, and writes nothing" % bad)
         with open(rsm_dict, "w") as f:
-            f.write(rsm_settings + "name againstReference;\n")
-        first = open(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")).read()
+            f.write(rsm_settings.replace("times       (1 final);", "times       (final);") + "name atRest;\n")
+        default = snapshot(os.path.join(case, "postProcessing", "rsmCompare"))
         run("rsmCompare", case, "-noPlots")
-        named = os.path.join(case, "postProcessing", "againstReference", "rsmTable.dat")
-        check(os.path.isfile(named) and open(named).read() == first
-              and open(os.path.join(case, "postProcessing", "rsmCompare", "rsmTable.dat")).read() == first,
-              "a3.2: rsmCompare named againstReference writes the same table there and leaves rsmCompare's as it was")
+        named = open(os.path.join(case, "postProcessing", "atRest", "rsmTable.dat")).read()
+        check("t = final" in named and "t = 1 " not in named
+              and snapshot(os.path.join(case, "postProcessing", "rsmCompare")) == default,
+              "a3.2: rsmCompare named atRest writes its table (final time only) there, rsmCompare's left untouched")
         with open(rsm_dict, "w") as f:
             f.write(rsm_settings)
         # surfaceSample refuses, before it writes anything: a bin width of no use, a snapshot

@@ -12,7 +12,9 @@
      PATH) and its Allclean leaves it as it was copied; the aspect-ratio
      sweep's sweepRun, copied out, sets a column up from the installed a3.2
      tutorial with the installed dictionary, laws and arguments modules
-     (gsphDictionary.py, gsphDepositLaws.py, gsphArguments.py);
+     (gsphDictionary.py, gsphDepositLaws.py, gsphArguments.py, and
+     gsphFailure.py, which they end a failed script with), and the installed
+     depositLawCurves samples the laws and refuses a bad range;
   4. cpack builds the .deb from the same rules: it holds the same files under
      /usr, declares its Debian dependencies (the shared libraries the
      binaries link, found by dpkg-shlibdeps, and gnuplot, python3 and the
@@ -107,6 +109,17 @@ def main():
     sh(". '%s' && ./sweepRun column 2 planeStrain 0.004" % bashrc, cwd=sweep, env=env)
     check("sidewallFriction none;" in open(os.path.join(sweep, "column", "constant", "sidewallProperties")).read(),
           "a copied sweep's sweepRun sets a column up from the installed a3.2 tutorial and dictionary module")
+    # The installed law sampler runs with the installed modules (its figures' curves), and fails as they do.
+    curves = sh(". '%s' && \"$GSPH_PROJECT_DIR/bin/depositLawCurves\" plane 0.5 0.6" % bashrc, cwd=run_dir, env=env)
+    first = [l.split()[:5] for l in curves.splitlines() if l.strip() and not l.startswith("#")][:1]
+    check(first == [["0.5", "0.6", "0.5", "0.9", "0.5"]],
+          "the installed depositLawCurves samples the laws from a = 0.5: Lube 1.2 a and a, Lajeunesse 1.8 a and a (%s)"
+          % first)
+    proc = subprocess.run(["bash", "-c", ". '%s' && \"$GSPH_PROJECT_DIR/bin/depositLawCurves\" plane 0 2" % bashrc],
+                          cwd=run_dir, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    check(proc.returncode == 1 and proc.stdout.decode().strip() == "depositLawCurves: A_MIN is a positive number, found '0'",
+          "the installed depositLawCurves refuses a bad range through the installed gsphFailure (%s)"
+          % proc.stdout.decode().strip())
 
     # 4. the .deb
     packages = os.path.join(top, "package")

@@ -40,13 +40,13 @@
 8. the sweep's sweepTable and the axisymmetric tutorial's columnTable print
    a run's deposit beside the laws (Lube et al. 2005 and Lajeunesse et al.
    2005 at a = 3.2 from bin/gsphDepositLaws.py; the column's from
-   deposit.dat), and a run without deposit.dat, or a deposit.dat without an
+   deposit.dat, with its spacing), and a run without deposit.dat, or a deposit.dat without an
    entry, exits naming the file and the entry (bin/gsphResults.py), with no
    traceback;
 9. bin/depositLawCurves samples the laws over the range asked, each break
-   point from both sides (Lajeunesse et al.'s runout jump at a = 3 drawn as
-   a jump), the exponents of Balmforth & Kerswell through Lube et al.'s
-   runout at a = 3.2, and refuses an unknown kind or a bad range naming what
+   point from both sides (Lajeunesse et al.'s runout jump at a = 3 and Lube
+   et al.'s height jump at 1.15 drawn as jumps), the exponents of Balmforth
+   & Kerswell through Lube et al.'s runout at a = 3.2, and refuses an unknown kind or a bad range naming what
    it takes; the sweep's and the axisymmetric tutorial's gnuplot figures
    draw those curves beside a table's rows without a gnuplot error."""
 
@@ -237,6 +237,9 @@ def table_scripts(top):
         os.makedirs(os.path.join(top, name, "postProcessing", "surfaceSample"))
         with open(os.path.join(top, name, "postProcessing", "surfaceSample", "deposit.dat"), "w") as f:
             f.write(content)
+        os.makedirs(os.path.join(top, name, "system"))
+        with open(os.path.join(top, name, "system", "particleGenDict"), "w") as f:
+            f.write("spacing     0.004;\n")
     sweep = os.path.join(TUTORIALS, "granularDamBreak", "aspectRatioSweep", "sweepTable")
     column = os.path.join(TUTORIALS, "granularDamBreak", "axisymmetricColumn", "columnTable")
     code, out = script(sweep, os.path.join(top, "channel_a3.2_s0.004"))
@@ -246,8 +249,8 @@ def table_scripts(top):
           "sweepTable: the run's runout 2.747 (farthest 3.509) and height 1.533, Lube's 4.126 and 1.592, "
           "Lajeunesse's 4.995 and 1.162 at a = 3.2 (%s)" % out.strip()[-200:])
     code, out = script(column, os.path.join(top, "axisymmetric"))
-    check(code == 0 and "3.2 0.053 2.7474 3.5094 4.1259 -33.4 1.5326 1.5924 -3.8" in out,
-          "columnTable: the run's deposit beside the laws deposit.dat gives (%s)" % out.strip()[-120:])
+    check(code == 0 and "3.2 0.053 2.7474 3.5094 4.1259 -33.4 1.5326 1.5924 -3.8 0.004" in out,
+          "columnTable: the run's deposit beside the laws deposit.dat gives, and its spacing (%s)" % out.strip()[-120:])
     for table in (sweep, column):
         missing = os.path.join(top, "noRun")
         code, out = script(table, missing)
@@ -290,11 +293,16 @@ def deposit_law_figures(top):
     refusals; the sweep's and the axisymmetric tutorial's figures drawn from its curves and their tables."""
     rows = law_curves("plane", 0.4, 15)
     a = [r[0] for r in rows]
-    check(a[0] == 0.4 and a[-1] == 15 and a == sorted(a) and len(rows) >= 200 and all(len(r) == 7 for r in rows),
-          "plane: %d rows of 7 columns, a rising from 0.4 to 15" % len(rows))
+    check(a[0] == 0.4 and a[-1] == 15 and all(x < y for x, y in zip(a, a[1:])) and len(rows) >= 200
+          and all(len(r) == 7 for r in rows), "plane: %d rows of 7 columns, a rising strictly from 0.4 to 15" % len(rows))
+    near = [r[2] for r in rows if abs(r[0] - 1.15) < 1e-6]
+    check(len(near) == 3 and near[:2] == [1.15, 1.15] and abs(near[2] - 1.15 ** 0.4) < 1e-6,
+          "plane: Lube's height at its break a = 1.15 from both sides, a up to it and a^0.4 just above (%s)" % near)
     at_three = [r[3] for r in rows if abs(r[0] - 3) < 1e-6]
-    check(len(at_three) == 2 and abs(at_three[0] - 5.4) < 1e-6 and abs(at_three[1] - 2.3 * 3 ** (2 / 3)) < 1e-6,
-          "plane: Lajeunesse's runout jump at a = 3 drawn from both sides, 1.8 a then 2.3 a^(2/3) (%s)" % at_three)
+    check(len(at_three) == 3 and abs(at_three[0] - 5.4) < 1e-6
+          and all(abs(v - 2.3 * 3 ** (2 / 3)) < 1e-6 for v in at_three[1:]),
+          "plane: Lajeunesse's runout jump at a = 3 drawn from both sides, 1.8 a below it, 2.3 a^(2/3) from it (%s)"
+          % at_three)
     through = 1.9 * 3.2 ** (2 / 3)
     check(all(abs(r[5] - through * (r[0] / 3.2) ** 0.9) < 1e-6 * r[5]
               and abs(r[6] - through * (r[0] / 3.2) ** 0.65) < 1e-6 * r[6] for r in rows),

@@ -46,7 +46,7 @@ namespace
 {
 
 //- The name of the comparison (rsmCompare by default): a folder name of letters, digits, '_', '-'
-//- and '.', not made of dots alone; error at the entry otherwise.
+//- and '.', not made of dots alone nor another tool's folder; error at the entry otherwise.
 std::string readName(const Dictionary& dict)
 {
     const std::string name = dict.getOrDefault<std::string>("name", "rsmCompare");
@@ -58,6 +58,15 @@ std::string readName(const Dictionary& dict)
         (
             "expected a folder name (letters, digits, '_', '-', '.') for the comparison's results"
             " in postProcessing/, found '" + name + "'",
+            dict.where("name")
+        );
+    }
+    if (name == "surfaceSample" || name == "plots")
+    {
+        throw FatalError
+        (
+            "expected a name of the comparison's own, found '" + name + "', the folder of "
+            + (name == "plots" ? "the plots" : "surfaceSample's samples") + " in postProcessing/",
             dict.where("name")
         );
     }
