@@ -17,6 +17,7 @@ plot 'columns.dat' using 1:(at(0.004, 3)) with points pointtype 7 pointsize 1.5 
      'columns.dat' using 1:(at(0.004, 4)) with points pointtype 5 pointsize 1.5 lc 2 title '4 mm, farthest particle', \
      'columns.dat' using 1:(at(0.002, 4)) with points pointtype 4 pointsize 1.8 lc 2 title '2 mm, farthest particle', \
      'laws.dat' using 1:2 with lines linewidth 2 lc 'black' title 'Lube et al. 2004'
+set key bottom right
 set ylabel 'H_∞/R_0'
 set title 'Final height at the axis'
 plot 'columns.dat' using 1:(at(0.004, 7)) with points pointtype 7 pointsize 1.5 lc 1 title '4 mm', \
