@@ -42,7 +42,8 @@
    2005 at a = 3.2 from bin/gsphDepositLaws.py; the column's from
    deposit.dat, with its spacing), and a run without deposit.dat, or a deposit.dat without an
    entry, exits naming the file and the entry (bin/gsphResults.py), with no
-   traceback;
+   traceback; bin/speedErrorTable prints a run's row with the RSMs of the
+   comparison -rsm names, wherever it stands, and refuses a bad option;
 9. bin/depositLawCurves samples the laws over the range asked, each break
    point from both sides (Lajeunesse et al.'s runout jump at a = 3 and Lube
    et al.'s height jump at 1.15 drawn as jumps), the exponents of Balmforth
@@ -264,6 +265,32 @@ def table_scripts(top):
     check(code != 0 and "^height" in out and "noHeight" in out and "Traceback" not in out,
           "sweepTable on a deposit.dat without its height: names the file and the entry, no traceback (%s)"
           % out.strip()[-160:])
+    speed_error_table(top, os.path.join(top, "channel_a3.2_s0.004"))
+
+
+def speed_error_table(top, run):
+    """bin/speedErrorTable prints a run's row from its solver log, deposit.dat and the comparison -rsm names,
+    wherever -rsm stands among the folders; a bad option, -rsm without a name, or no folder is refused."""
+    with open(os.path.join(run, "log.granularSPHFoam"), "w") as f:
+        f.write("    particles            : 1164 (material 546, boundary 618)\n    steps                : 24374\n"
+                "    wall time            : 6.9 s\n    particle-steps per s : 4.1e+06\n")
+    for name, rsms in (("rsmCompare", "0.1 0.2 0.3 0.4"), ("rsmCompareFinest", "0.01 0.02 0.03 0.04")):
+        os.makedirs(os.path.join(run, "postProcessing", name))
+        with open(os.path.join(run, "postProcessing", name, "rsmTable.dat"), "w") as f:
+            f.write("# run particles material t=1 t=2 t=3 final\nrun 1164 546 %s\n" % rsms)
+    table = os.path.join(ROOT, "bin", "speedErrorTable")
+    for args, rsms in (((run,), "0.1 0.2 0.3 0.4"), (("-rsm", "rsmCompareFinest", run), "0.01 0.02 0.03 0.04"),
+                       ((run, "-rsm", "rsmCompareFinest"), "0.01 0.02 0.03 0.04")):
+        code, out = script(table, *args)
+        rows = [l.split() for l in out.splitlines() if not l.startswith("#")]
+        check(code == 0 and len(rows) == 1 and rows[0][1:7] == ["1164", "24374", "6.9", "4.1e+06", "0.198613", "0.0812251"]
+              and " ".join(rows[0][7:]) == rsms,
+              "speedErrorTable %s: the run's row with the RSMs %s (%s)" % (" ".join(args[-2:]), rsms, out.strip()[-200:]))
+    for args, named in (((run, "-bogus"), "unknown option '-bogus'"), ((run, "-rsm"), "-rsm takes"),
+                        (("-rsm", "rsmCompare"), "usage"), ((run, "-rsm", "missing"), "missing")):
+        code, out = script(table, *args)
+        check(code != 0 and named in out and "Traceback" not in out,
+              "speedErrorTable %s: refused naming %s, no traceback (%s)" % (" ".join(args[-2:]), named, out.strip()[-160:]))
 
 
 def law_curves(kind, low, high):
