@@ -2,11 +2,13 @@
 
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/TimeDirectory.H"
 #include "parallel/Communicator.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -149,12 +151,30 @@ std::map<std::string, double> Outlets::state() const
     return {{"outletMass", mass_}, {"outletParticles", static_cast<double>(count_)}};
 }
 
-void Outlets::restore(const std::map<std::string, double>& state)
+void Outlets::restore(const TimeDirectory& start)
 {
-    const auto mass = state.find("outletMass");
-    const auto count = state.find("outletParticles");
-    mass_ = mass == state.end() ? 0 : mass->second;
-    count_ = count == state.end() ? 0 : static_cast<long>(count->second);
+    const auto mass = start.state.find("outletMass");
+    const auto count = start.state.find("outletParticles");
+    mass_ = mass == start.state.end() ? 0 : mass->second;
+    const double removed = count == start.state.end() ? 0 : count->second;
+    if (!(mass_ >= 0))
+    {
+        throw FatalError
+        (
+            "expected the mass removed by the outlets, zero or more, found " + std::to_string(mass_),
+            start.whereState("outletMass")
+        );
+    }
+    if (!(removed >= 0) || removed != std::floor(removed) || removed > 1e15)
+    {
+        throw FatalError
+        (
+            "expected the number of particles removed by the outlets, a whole number of zero or more, found "
+          + std::to_string(removed),
+            start.whereState("outletParticles")
+        );
+    }
+    count_ = static_cast<long>(removed);
 }
 
 } // namespace gsph

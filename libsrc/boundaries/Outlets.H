@@ -18,6 +18,7 @@ namespace gsph
 
 class Dictionary;
 class ParticleSet;
+struct TimeDirectory;
 
 //- The outlet boxes and what has left through them.
 class Outlets
@@ -57,8 +58,8 @@ public:
     //- The run's state entries: the mass and number removed.
     std::map<std::string, double> state() const;
 
-    //- Resume from the state entries a written time holds (none: nothing removed yet).
-    void restore(const std::map<std::string, double>& state);
+    //- Resume from the state entries the start time holds (none: nothing removed yet).
+    void restore(const TimeDirectory& start);
 
 private:
     //- One box.

@@ -140,13 +140,31 @@ TimeDirectory TimeDirectory::read(const std::filesystem::path& dir)
                 dict.where("value")
             );
         }
-        result.timeIndex = dict.getOrDefault<long>("index", 0L);
+        result.timeIndex = dict.get<long>("index");
+        if (result.timeIndex < 0)
+        {
+            throw FatalError
+            (
+                "expected the step index of the time, zero or more, found " + dict.get<std::string>("index"),
+                dict.where("index")
+            );
+        }
+        result.stateFile = uniform;
         for (const auto& key : dict.keys())
         {
-            if (key != "value" && key != "index") result.state[key] = dict.get<double>(key);
+            if (key == "value" || key == "index" || key == "FoamFile") continue;
+            result.state[key] = dict.get<double>(key);
+            result.stateWhere[key] = dict.where(key);
         }
     }
     return result;
+}
+
+std::string TimeDirectory::whereState(const std::string& key) const
+{
+    const auto found = stateWhere.find(key);
+    if (found != stateWhere.end()) return found->second;
+    return (stateFile.empty() ? std::string("the run state") : FatalError::inFile(stateFile)) + ", key '" + key + "'";
 }
 
 } // namespace gsph

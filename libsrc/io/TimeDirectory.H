@@ -23,6 +23,10 @@ struct TimeDirectory
     long timeIndex = 0;
     //- Named scalars of the run's state (last step size, rest timer, ...).
     std::map<std::string, scalar> state;
+    //- Where each entry of state was read ("file 'F', line L, key 'K'").
+    std::map<std::string, std::string> stateWhere;
+    //- The file the state was read from (empty if it was not read from disk).
+    std::filesystem::path stateFile;
     //- The particle fields.
     FieldData fields;
     //- Other files of uniform/ by name, as text (a decomposed run's cuts: 'decomposition').
@@ -38,6 +42,9 @@ struct TimeDirectory
 
     //- Read every field file of dir and its uniform/time (time from the name if absent).
     static TimeDirectory read(const std::filesystem::path& dir);
+
+    //- Where the state entry key was read, or its file and the key for one that is absent.
+    std::string whereState(const std::string& key) const;
 };
 
 } // namespace gsph

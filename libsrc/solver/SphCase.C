@@ -7,6 +7,7 @@
 #include "parallel/ProcessorDirectories.H"
 #include "solver/StartChecks.H"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -254,13 +255,26 @@ SphCase SphCase::readAt
                     "time directory '" + startDir.string() + "'"
                 );
             }
+            for (size_t i = 0; i < p.nReal(); ++i)
+            {
+                if (!std::isfinite(found->second[i]))
+                {
+                    throw FatalError
+                    (
+                        "field '" + p.extraNames[k] + "' of particle " + std::to_string(i) + " (id "
+                      + std::to_string(p.id[i]) + "): expected a finite number",
+                        FatalError::inFile(startDir/p.extraNames[k])
+                    );
+                }
+            }
             p.extra[k] = found->second;
         }
         startChecks::checkCarriedFields(p.extraNames, c.integrator->ownFields(), missing, c.start.timeIndex, startDir);
     });
-    c.integrator->restore(c.start.state, missing.empty());
+    c.integrator->restore(c.start, missing.empty());
+    c.system->boundaries().outlets().restore(c.start);
+    startChecks::checkRunState(c.start, *c.integrator, c.system->boundaries().outlets());
     if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
-    c.system->boundaries().outlets().restore(c.start.state);
     return c;
 }
 

@@ -1,11 +1,14 @@
 #include "solver/StartChecks.H"
 
 #include "boundaries/BoundaryConditions.H"
+#include "boundaries/Outlets.H"
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/TimeDirectory.H"
 #include "parallel/Communicator.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
+#include "timeControl/TimeIntegrator.H"
 
 #include <algorithm>
 #include <array>
@@ -165,6 +168,60 @@ void checkCarriedFields
                       << absent.front() << " ...); they start afresh, so the run does not follow the one that"
                       << " wrote it bit for bit\n\n";
         }
+    }
+}
+
+void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator, const Outlets& outlets)
+{
+    if (start.timeIndex == 0) return;
+    // The entries SolverRun writes with every time, then the scheme's and the outlets'.
+    std::vector<std::string> kept{"deltaT", "restSince"};
+    for (const auto& entry : integrator.state()) kept.push_back(entry.first);
+    if (outlets.any())
+    {
+        for (const auto& entry : outlets.state()) kept.push_back(entry.first);
+    }
+    for (const std::string& key : {std::string("restSince"), std::string("outletMass"), std::string("outletParticles")})
+    {
+        if (std::find(kept.begin(), kept.end(), key) != kept.end() && !start.state.count(key))
+        {
+            throw FatalError
+            (
+                "missing: the run state that every written time holds; resumed from here, the run would not"
+                " follow the one that wrote it",
+                start.whereState(key)
+            );
+        }
+    }
+    const scalar restSince = start.state.at("restSince");
+    if (restSince != -1 && !(restSince >= 0 && restSince <= start.time))
+    {
+        throw FatalError
+        (
+            "expected the time the material came to rest, up to the start time " + std::to_string(start.time)
+          + ", or -1 (not at rest), found " + std::to_string(restSince),
+            start.whereState("restSince")
+        );
+    }
+    const auto deltaT = start.state.find("deltaT");
+    if (deltaT != start.state.end() && !(deltaT->second > 0))
+    {
+        throw FatalError
+        (
+            "expected the last step's size, a positive number, found " + std::to_string(deltaT->second),
+            start.whereState("deltaT")
+        );
+    }
+    std::string unread;
+    for (const auto& entry : start.state)
+    {
+        if (std::find(kept.begin(), kept.end(), entry.first) == kept.end()) unread += " '" + entry.first + "'";
+    }
+    if (!unread.empty() && Communicator::world().master())
+    {
+        std::cout << "Note: the run state " << start.stateFile.string() << " holds" << unread
+                  << ", which this run neither reads nor writes (another model's state, or a misspelt entry):"
+                  << " ignored\n\n";
     }
 }
 

@@ -15,7 +15,10 @@ namespace gsph
 
 class BoundaryConditions;
 class Dictionary;
+class Outlets;
 class ParticleSet;
+class TimeIntegrator;
+struct TimeDirectory;
 
 namespace startChecks
 {
@@ -53,6 +56,14 @@ void checkCarriedFields
     long startIndex,
     const std::filesystem::path& startDir
 );
+
+//- The run state of a time written after step 0 (its uniform/time): error
+//- naming the file, line and key if the rest timer (restSince) is absent or
+//- neither -1 nor a time up to the start, if the last step (deltaT) is not
+//- positive, or if the outlets' record is absent where the case has outlets
+//- (the scheme and the outlets check their own values); a note names any
+//- entry this run neither reads nor writes (another model's: ignored).
+void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator, const Outlets& outlets);
 
 } // namespace startChecks
 

@@ -18,6 +18,7 @@ namespace gsph
 class Dictionary;
 class ParticleSet;
 class SphSystem;
+struct TimeDirectory;
 
 //- Base of the time-integration schemes.
 class TimeIntegrator
@@ -55,8 +56,8 @@ public:
     //- Scalars to write with a time directory so that a resumed run continues exactly.
     virtual std::map<std::string, scalar> state() const { return {}; }
 
-    //- Resume from the state of a time directory; historyFound says whether its history fields were read.
-    virtual void restore(const std::map<std::string, scalar>& /*state*/, bool /*historyFound*/) {}
+    //- Resume from the state of the start time; historyFound says whether its history fields were read.
+    virtual void restore(const TimeDirectory& /*start*/, bool /*historyFound*/) {}
 };
 
 } // namespace gsph

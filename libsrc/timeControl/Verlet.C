@@ -1,12 +1,15 @@
 #include "timeControl/Verlet.H"
 
+#include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/TimeDirectory.H"
 #include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleType.H"
 #include "sph/SphSystem.H"
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace gsph
 {
@@ -154,11 +157,32 @@ std::map<std::string, scalar> Verlet::state() const
     return {{counterKey, static_cast<scalar>(sinceEuler_)}};
 }
 
-void Verlet::restore(const std::map<std::string, scalar>& state, bool historyFound)
+void Verlet::restore(const TimeDirectory& start, bool historyFound)
 {
-    const auto found = state.find(counterKey);
-    sinceEuler_ = historyFound && found != state.end()
-        ? static_cast<int>(found->second) % eulerInterval_ : 0;
+    sinceEuler_ = 0;
+    if (!historyFound) return;
+    const auto found = start.state.find(counterKey);
+    if (found == start.state.end())
+    {
+        throw FatalError
+        (
+            "missing: the start time holds the Verlet scheme's history fields but not where its Euler cycle"
+            " stood; resumed from here, the run would not follow the one that wrote it",
+            start.whereState(counterKey)
+        );
+    }
+    const scalar steps = found->second;
+    if (!(steps >= 0) || steps != std::floor(steps) || steps > 1e9)
+    {
+        throw FatalError
+        (
+            "expected the steps since the last Euler step, a whole number of zero or more, found "
+          + std::to_string(steps),
+            start.whereState(counterKey)
+        );
+    }
+    // A cycle changed for the resumed run (eulerInterval) goes on from where the old one stood.
+    sinceEuler_ = static_cast<int>(steps) % eulerInterval_;
 }
 
 } // namespace gsph

@@ -52,7 +52,7 @@ public:
     std::map<std::string, scalar> state() const override;
 
     //- Resume the Euler cycle; without history the next step is an Euler step.
-    void restore(const std::map<std::string, scalar>& state, bool historyFound) override;
+    void restore(const TimeDirectory& start, bool historyFound) override;
 
     //- Names of the extra fields holding level n-1 of velocity and density (velocity components, then density).
     static std::vector<std::string> historyNames();

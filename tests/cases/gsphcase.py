@@ -267,6 +267,25 @@ def same_time_directory(a, b, what):
           % (what, " (differ: %s)" % " ".join(differ) if differ else ""))
 
 
+def field_layout(data):
+    """(start of the count, end of the count, start of the values) of a binary field file's bytes."""
+    end = data.index(b"}")
+    m = re.compile(rb"\s*(\d+)\s*\(").match(data, end + 1)
+    return m.start(1), m.end(1), m.end()
+
+
+def set_binary_value(path, index, fmt, value):
+    """Overwrite value number index of the binary field file path (struct format fmt)."""
+    import struct
+    with open(path, "rb") as f:
+        data = bytearray(f.read())
+    _, _, body = field_layout(bytes(data))
+    size = struct.calcsize(fmt)
+    data[body + index * size: body + (index + 1) * size] = struct.pack(fmt, value)
+    with open(path, "wb") as f:
+        f.write(bytes(data))
+
+
 def uniform_value(path):
     """The value of the entry 'value' of a uniform/time file, None if it has none or it is no number."""
     value = gsphDictionary.entry(path, "value", required=False)

@@ -13,8 +13,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import (BIN, case_folder, check, execute, fail, is_temporary, run, set_entry,  # noqa: E402
-                      snapshot, snapshot_changes)
+from gsphcase import (BIN, case_folder, check, execute, fail, field_layout, is_temporary, run,  # noqa: E402
+                      set_binary_value, set_entry, snapshot, snapshot_changes)
 
 TUTORIAL = "granularDamBreak/a3.2"
 CONTROL = "system/controlDict"
@@ -120,13 +120,6 @@ def read_bytes(case, rel):
         return f.read()
 
 
-def field_layout(data):
-    """(start of the count, end of the count, start of the values) of a binary field file."""
-    end = data.index(b"}")
-    m = re.compile(rb"\s*(\d+)\s*\(").match(data, end + 1)
-    return m.start(1), m.end(1), m.end()
-
-
 def edit_count(case, rel, delta):
     data = read_bytes(case, rel)
     a, b, _ = field_layout(data)
@@ -136,12 +129,7 @@ def edit_count(case, rel, delta):
 
 def set_binary(case, rel, index, fmt, value):
     """Overwrite value number index of a binary field file (struct format fmt)."""
-    import struct
-    data = bytearray(read_bytes(case, rel))
-    _, _, body = field_layout(bytes(data))
-    size = struct.calcsize(fmt)
-    data[body + index * size: body + (index + 1) * size] = struct.pack(fmt, value)
-    write_bytes(case, rel, bytes(data))
+    set_binary_value(path_of(case, rel), index, fmt, value)
 
 
 def binary_value(case, rel, index, fmt):
@@ -654,6 +642,10 @@ def defects():
                ["'id'", "two particles"]))
     add(Defect("0/velocity of a particle not a number", S,
                lambda c: set_binary(c, "0/velocity", 7, "<d", float("nan")), "0", None, ["'velocity'", "finite"]))
+    add(Defect("0/stressXX (an initial stress) of a particle not a number", S,
+               lambda c: write_bytes(c, "0/stressXX", read_bytes(c, "0/density").replace(b"density;", b"stressXX;"))
+               or set_binary(c, "0/stressXX", 9, "<d", float("nan")), "0/stressXX", None,
+               ["'stressXX'", "finite", "particle 9"]))
     add(Defect("0/position of a particle infinite", S,
                lambda c: set_binary(c, "0/position", 8, "<d", float("inf")), "0", None, ["'position'", "finite"]))
     add(Defect("boundaryProperties: two boundaries in one group", S,

@@ -7,8 +7,11 @@ leaps with the velocity) and without (water dam break), whose level n-1 and
 Euler cycle are written with every time.  startFrom startTime with the startTime
 of a written time resumes from that time and again ends bit for bit identical;
 startFrom startTime with a time that was not written is a fatal error, and so
-is a start time whose run state is another time's or missing, or which lacks
-one of the carried fields; a run through a link to its folder names its VTK
+is a start time whose run state is another time's or missing, has no place in
+the Euler cycle beside its history, a negative step index or a rest time after
+it, or which lacks one of the carried fields or holds a value of one that is not
+finite (an entry of the run state that no model keeps gets a note, and the run
+goes on as before); a run through a link to its folder names its VTK
 series after the folder, so resumed through either path it keeps one
 series; a restart never rewrites its start time, nor a
 run its initial conditions, so a case whose later times are removed runs again
@@ -22,8 +25,8 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gsphcase import (case_folder, check, copy_case, run, same_time_directory, set_entry,  # noqa: E402
-                      snapshot, snapshot_changes, stale_entries, times)
+from gsphcase import (case_folder, check, copy_case, run, same_time_directory, set_binary_value,  # noqa: E402
+                      set_entry, snapshot, snapshot_changes, stale_entries, times)
 
 TUTORIAL = "granularDamBreak/a3.2"
 CONTROL = "system/controlDict"
@@ -49,6 +52,15 @@ def replace_in(path, old, new):
     check(old in text, "setup: %r in %s" % (old, path))
     with open(path, "w") as f:
         f.write(text.replace(old, new))
+
+
+def resub_in(path, pattern, new):
+    """Replace the one match of the regular expression pattern by new in the file path."""
+    with open(path) as f:
+        text, count = re.subn(pattern, new, f.read())
+    check(count == 1, "setup: one %r in %s" % (pattern, path))
+    with open(path, "w") as f:
+        f.write(text)
 
 
 def no_leftovers(case):
@@ -206,12 +218,33 @@ def main():
         check("none of the fields of the stress treatment" in out and times(changed_model)[-1] == T,
               "viscosityCap resumed as elastoPlastic: the stress starts afresh with a note, and the run ends at %s" % T)
 
+        # An entry of the run state that no model of this run keeps: a note naming it, and the run as before.
+        noted = copy_case(full, top, "notedEntry")
+        set_entry(noted, CONTROL, "startFrom", "startTime")
+        set_entry(noted, CONTROL, "startTime", HALF)
+        with open(os.path.join(noted, HALF, "uniform", "time"), "a") as f:
+            f.write("foo    1;\n")
+        out = run("granularSPHFoam", noted)
+        check("holds 'foo'" in out and "ignored" in out, "an unknown run-state entry: a note names it (%s)" % out[-300:])
+        same_time_directory(os.path.join(full, T), os.path.join(noted, T),
+                            "final time %s resumed from a run state with an unknown entry" % T)
+
         # A damaged start time: a fatal error naming what is wrong, and nothing written.
         for label, damage, words in (
                 ("another time's state", lambda d: replace_in(os.path.join(d, "uniform", "time"), "value       0.02;",
                                                               "value       0.5;"), ("uniform", "'value'", "0.5")),
                 ("no run state", lambda d: os.remove(os.path.join(d, "uniform", "time")), ("uniform", "missing")),
-                ("a carried field missing", lambda d: os.remove(os.path.join(d, "stressXY0")), ("'stressXY0'",))):
+                ("a carried field missing", lambda d: os.remove(os.path.join(d, "stressXY0")), ("'stressXY0'",)),
+                ("a carried field not finite", lambda d: set_binary_value(os.path.join(d, "stressXX"), 40, "<d", float("nan")),
+                 ("stressXX", "finite", "particle 40")),
+                ("its Euler cycle's entry misspelt", lambda d: replace_in(os.path.join(d, "uniform", "time"),
+                                                                     "verletStepsSinceEuler", "verletSteps"),
+                 ("'verletStepsSinceEuler'", "missing")),
+                ("a negative step index", lambda d: resub_in(os.path.join(d, "uniform", "time"), r"index\s+\d+;",
+                                                             "index -5;"), ("'index'", "-5")),
+                ("a rest time after the start", lambda d: resub_in(os.path.join(d, "uniform", "time"),
+                                                                   r"restSince\s+\S+;", "restSince 5;"),
+                 ("'restSince'", "5"))):
             damaged = copy_case(full, top, "damaged_" + label.replace(" ", "_").replace("'", ""))
             set_entry(damaged, CONTROL, "startFrom", "startTime")
             set_entry(damaged, CONTROL, "startTime", HALF)

@@ -1,18 +1,22 @@
 // The outlets (Outlets): the material particles inside a box are removed and
 // their mass and number kept, wall particles in it and material outside it
-// stay, what has left survives a restart through the run's state, and a box
+// stay, what has left survives a restart through the run's state (a record
+// that is negative or not a whole count refused), and a box
 // within the kernel's reach of a wall, over material at the start or outside
 // the domain is refused.
 
 #include "boundaries/Outlets.H"
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/TimeDirectory.H"
 #include "particles/ParticleSet.H"
 #include "particles/ParticleType.H"
 
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 // Everything in its own namespace: the unit tests compile as a unity build.
 namespace outletsTest
@@ -115,13 +119,38 @@ TEST(Outlets, WhatHasLeftSurvivesARestart)
     p.mass[0] = 2.25;
     out.drain(p);
     gsph::Outlets resumed = outlets(boxes(false));
-    resumed.restore(out.state());
+    gsph::TimeDirectory written;
+    written.state = out.state();
+    resumed.restore(written);
     EXPECT_EQ(resumed.count(), 1);
     EXPECT_DOUBLE_EQ(resumed.mass(), 2.25);
     gsph::Outlets fresh = outlets(boxes(false));
-    fresh.restore({{"deltaT", 1e-5}});
+    gsph::TimeDirectory before;
+    before.state = {{"deltaT", 1e-5}};
+    fresh.restore(before);
     EXPECT_EQ(fresh.count(), 0);
     EXPECT_EQ(fresh.mass(), 0);
+}
+
+TEST(Outlets, ARecordThatNoRunWritesIsAnError)
+{
+    for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
+             {"outletMass", -1}, {"outletParticles", -1}, {"outletParticles", 2.5}})
+    {
+        gsph::TimeDirectory written;
+        written.state = {{"outletMass", 1}, {"outletParticles", 3}};
+        written.state[key] = value;
+        gsph::Outlets resumed = outlets(boxes(false));
+        try
+        {
+            resumed.restore(written);
+            ADD_FAILURE() << key << " " << value << " was accepted";
+        }
+        catch (const gsph::FatalError& e)
+        {
+            EXPECT_NE(e.where().find(key), std::string::npos) << e.where();
+        }
+    }
 }
 
 TEST(Outlets, ABoxWithMaxBelowMinIsAnError)

@@ -11,13 +11,16 @@
 //    through reordering: after a step, velocity0 and density0 of a particle
 //    are its velocity and density before the step, exactly;
 //  - state() and restore() carry the Euler cycle to a resumed run, which then
-//    follows the uninterrupted run bit for bit;
+//    follows the uninterrupted run bit for bit; a history without its place
+//    in the cycle, or a place that is not a whole number of steps, is refused;
 //  - a treatment's carried stress leaps with the velocity: a step's stress is
 //    the treatment's advance from level n-1 over 2 dt (from n over dt on an
 //    Euler step), and its level n-1 follows the particles like the others.
 
 #include "timeControl/Verlet.H"
 
+#include "core/FatalError.H"
+#include "io/TimeDirectory.H"
 #include "rheology/Rheology.H"
 #include "stressTreatment/StressRelaxation.H"
 #include "stressTreatment/StressTreatment.H"
@@ -29,7 +32,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <string>
 #include <utility>
+#include <vector>
 
 // Everything in its own namespace: the unit tests compile as a unity build.
 namespace verletTest
@@ -39,8 +45,10 @@ namespace
 {
 
 using namespace gsph::test;
+using gsph::FatalError;
 using gsph::ParticleSet;
 using gsph::scalar;
+using gsph::TimeDirectory;
 using gsph::Vector;
 
 //- Index of the extra field called name.
@@ -227,7 +235,9 @@ TEST(Verlet, ResumedRunFollowsTheUninterruptedOne)
     // As SphCase: register the history, then read the written fields back.
     resumed->initialise(resumedSystem->particles());
     resumedSystem->particles().extra = system->particles().extra;
-    resumed->restore(scheme->state(), true);
+    TimeDirectory written;
+    written.state = scheme->state();
+    resumed->restore(written, true);
     scalar tResumed = t;
     resumedSystem->prepare(tResumed, true);
     resumedSystem->computeRates();
@@ -239,8 +249,28 @@ TEST(Verlet, ResumedRunFollowsTheUninterruptedOne)
     for (const auto& [id, v] : a.v) EXPECT_EQ((v - b.v.at(id)).norm(), 0) << "particle " << id;
     // Without its history a resumed run would start with an Euler step and differ.
     auto fresh = integrator("verlet", "eulerInterval 40;");
-    fresh->restore(scheme->state(), false);
+    fresh->restore(written, false);
     EXPECT_EQ(fresh->state().at("verletStepsSinceEuler"), 0);
+}
+
+// A written history without its place in the Euler cycle, or a place no run
+// writes, is refused: resumed from it, the run would not follow its writer.
+TEST(Verlet, AHistoryWithoutItsCycleIsAnError)
+{
+    for (const auto& state : std::vector<std::map<std::string, scalar>>{
+             {{"verletSteps", 3}}, {{"verletStepsSinceEuler", -1}}, {{"verletStepsSinceEuler", 2.5}}})
+    {
+        TimeDirectory written;
+        written.state = state;
+        auto resumed = integrator("verlet", "eulerInterval 40;");
+        EXPECT_THROW(resumed->restore(written, true), FatalError);
+        EXPECT_NO_THROW(resumed->restore(written, false));
+    }
+    TimeDirectory written;
+    written.state = {{"verletStepsSinceEuler", 45}};
+    auto resumed = integrator("verlet", "eulerInterval 40;");
+    resumed->restore(written, true);
+    EXPECT_EQ(resumed->state().at("verletStepsSinceEuler"), 5);
 }
 
 } // namespace
