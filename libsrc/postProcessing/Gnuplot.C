@@ -28,7 +28,17 @@ std::string shellQuoted(const std::string& text)
 Gnuplot::Gnuplot(std::filesystem::path plotsDir)
 :
     plotsDir_(std::move(plotsDir))
-{}
+{
+    if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    {
+        throw FatalError
+        (
+            "gnuplot is needed for the plots but was not found on PATH; install it"
+            " (Allwmake does, or apt-get install gnuplot-nox) or run with -noPlots",
+            "plots '" + plotsDir_.string() + "'"
+        );
+    }
+}
 
 
 std::filesystem::path Gnuplot::plot
@@ -40,15 +50,6 @@ std::filesystem::path Gnuplot::plot
 ) const
 {
     const std::filesystem::path png = plotsDir_/(name + ".png");
-    if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
-    {
-        throw FatalError
-        (
-            "gnuplot is needed for the plots but was not found on PATH; install it"
-            " (Allwmake does, or apt-get install gnuplot-nox) or run with -noPlots",
-            "plot '" + png.string() + "'"
-        );
-    }
     std::filesystem::create_directories(plotsDir_);
     const std::filesystem::path script = plotsDir_/(name + ".gp");
     AtomicDirectory::writeFileAtomic

@@ -13,10 +13,11 @@ namespace gsph
 class Gnuplot
 {
 public:
-    //- Plots written into plotsDir (created on the first plot).
+    //- Plots written into plotsDir (created on the first plot); error if gnuplot is not on PATH,
+    //- so that an application can make one before it writes anything.
     explicit Gnuplot(std::filesystem::path plotsDir);
 
-    //- Write <name>.gp (a width x height pixel pngcairo terminal, the output, then body), run gnuplot in the plots folder, return <name>.png; error if gnuplot is absent or fails.
+    //- Write <name>.gp (a width x height pixel pngcairo terminal, the output, then body), run gnuplot in the plots folder, return <name>.png; error if gnuplot fails.
     std::filesystem::path plot
     (
         const std::string& name,

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <locale>
 #include <map>
 #include <sstream>
@@ -137,10 +138,19 @@ SurfaceProfile SurfaceProfile::read(std::istream& in, const std::filesystem::pat
     std::vector<scalar> heights;
     std::string line;
     int lineNo = linesRead;
+    // The end surfaceSample's header gives (its last station), to tell a file cut short.
+    const std::string endKey = "end of the profile (the farthest particle) ";
+    std::string end;
     while (std::getline(in, line))
     {
         ++lineNo;
-        line = line.substr(0, line.find('#'));
+        const size_t comment = line.find('#');
+        const size_t endAt = line.find(endKey);
+        if (comment != std::string::npos && endAt != std::string::npos && endAt > comment)
+        {
+            std::istringstream(line.substr(endAt + endKey.size())) >> end;
+        }
+        line = line.substr(0, comment);
         std::istringstream fields(line);
         fields.imbue(std::locale::classic());
         fields >> std::ws;
@@ -176,6 +186,21 @@ SurfaceProfile SurfaceProfile::read(std::istream& in, const std::filesystem::pat
         (
             "expected lines 'x h', found none",
             "file '" + file.string() + "'"
+        );
+    }
+    std::istringstream endText(end);
+    endText.imbue(std::locale::classic());
+    scalar endX = 0;
+    if (!end.empty() && (!(endText >> endX) || endX != stations.back()))
+    {
+        std::ostringstream last;
+        last.imbue(std::locale::classic());
+        last << std::setprecision(9) << stations.back();
+        throw FatalError
+        (
+            "the profile ends at x = " + last.str() + ", not at the end its header gives (" + end
+          + "): the file is cut short; sample the run again (surfaceSample)",
+            "file '" + file.string() + "', line " + std::to_string(lineNo)
         );
     }
     return SurfaceProfile(std::move(stations), std::move(heights));

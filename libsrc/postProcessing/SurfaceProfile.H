@@ -52,7 +52,9 @@ public:
         scalar binWidth
     );
 
-    //- Read a two-column file "x h" ('#' starts a comment); error naming the file and line.
+    //- Read a two-column file "x h" ('#' starts a comment); error naming the file and line, and
+    //- naming the file if its last station is not the end of the profile a header line of
+    //- surfaceSample's gives (a file cut short).
     static SurfaceProfile readFile(const std::filesystem::path& file);
     //- Read the rest of a two-column text "x h" of file from in, linesRead lines of it already read; errors as readFile's.
     static SurfaceProfile read(std::istream& in, const std::filesystem::path& file, int linesRead = 0);

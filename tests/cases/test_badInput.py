@@ -234,7 +234,7 @@ def try_defect(defect, base_solver, base_gen, work):
     if defect.app == "particleGen":
         if os.path.exists(os.path.join(case, "0")):
             problems.append("particleGen left a 0/ directory")
-        if os.path.exists(os.path.join(case, PPROPS)):
+        if os.path.isfile(os.path.join(case, PPROPS)):
             problems.append("particleGen left %s" % PPROPS)
     elapsed = time.time() - start
     if problems:
@@ -610,6 +610,8 @@ def defects():
                lambda c: set_binary(c, "0/type", 3, "<i", 7), "0", None, ["type", "7"]))
     add(Defect("0/density of a particle negative", S,
                lambda c: set_binary(c, "0/density", 5, "<d", -1550.0), "0", None, ["density"]))
+    add(Defect("constant/particleProperties a folder", G,
+               lambda c: os.makedirs(path_of(c, PPROPS)), PPROPS, None, ["a folder"]))
     add(Defect("particleGenDict: a gate through the column", G,
                lambda c: replace(c, GEN, "x       0.053;", "x       0.03;"), GEN, "gate/x", ["cuts the material"]))
     add(Defect("particleGenDict: spacing larger than the tank", G,

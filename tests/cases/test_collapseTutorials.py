@@ -13,7 +13,9 @@ two pieces, 3.2 the large-a runout); for a = 0.46 the back of the column
 stays static (the largest static wedge of the study) and the surface,
 sampled in bins of two spacings, falls towards the front; rsmCompare's
 name puts a comparison's results in a folder of their own, and a name that
-is not a folder's is refused. Then RunFunctions' runResolutions (the
+is not a folder's is refused; surfaceSample and rsmCompare without gnuplot,
+surfaceSample with an origin beyond the material and rsmCompare on a surface
+cut short are refused, and write nothing. Then RunFunctions' runResolutions (the
 tutorials' Allrun -fine) on a coarse a = 2.4 case: the run at a finer
 spacing set up and run beside it, both compared with the finer (in
 postProcessing/rsmCompareFinest, not the case's own rsmCompare), and their
@@ -169,7 +171,8 @@ for name, (spacing, l0, h0) in CASES.items():
                 ("a snapshot of the initial conditions", "snapshotTimes (0 0.04);\n", (),
                  ("initial conditions", "'static'", os.path.join(case, "0"))),
                 ("one time resampled in other bins", "binWidth %g;\n" % (2 * spacing), ("-time", written[-1]),
-                 ("other settings", "without -time"))):
+                 ("other settings", "without -time")),
+                ("an origin beyond the material", "origin (5 0);\n", (), ("'origin'", "no material particle"))):
             with open(sample_dict, "w") as f:
                 f.write(settings.replace("snapshotTimes", "// snapshotTimes") if "snapshot" in label else settings)
                 f.write(extra)
@@ -181,6 +184,24 @@ for name, (spacing, l0, h0) in CASES.items():
                   % (label, " ".join(words), added[:3], changed[:3]))
         with open(sample_dict, "w") as f:
             f.write(settings)
+        # Without gnuplot on PATH the plots cannot be made: refused before any data is written.
+        for app, args in (("surfaceSample", ()), ("rsmCompare", ())):
+            before = snapshot(os.path.join(case, "postProcessing"))
+            out = run(app, case, *args, expect=1, env={"PATH": BIN})
+            check("gnuplot is needed" in out and "-noPlots" in out
+                  and snapshot(os.path.join(case, "postProcessing")) == before,
+                  "a3.2: %s without gnuplot is refused before it writes anything (%s)" % (app, out.strip()[-160:]))
+        # A sampled surface cut short (a copy interrupted, a full disk) is refused naming it.
+        surface = os.path.join(case, "postProcessing", "surfaceSample", written[-1], "surface.dat")
+        with open(surface) as f:
+            whole = f.read()
+        with open(surface, "w") as f:
+            f.write(whole[:whole.rindex("\n", 0, len(whole) * 3 // 4) + 1])
+        out = run("rsmCompare", case, "-noPlots", expect=1)
+        check("cut short" in out and surface in out, "a3.2: rsmCompare refuses a surface.dat cut short, naming it (%s)"
+              % out.strip()[-200:])
+        with open(surface, "w") as f:
+            f.write(whole)
 
 # RunFunctions' runResolutions, as `Allrun -fine` calls it after its own run: the a = 2.4 case at 8 mm
 # (runApplication, as Allrun runs it) and again at 6 mm,

@@ -47,9 +47,11 @@
 9. bin/depositLawCurves samples the laws over the range asked, each break
    point from both sides (Lajeunesse et al.'s runout jump at a = 3 and Lube
    et al.'s height jump at 1.15 drawn as jumps), the exponents of Balmforth
-   & Kerswell through Lube et al.'s runout at a = 3.2, and refuses an unknown kind or a bad range naming what
-   it takes; the sweep's and the axisymmetric tutorial's gnuplot figures
-   draw those curves beside a table's rows without a gnuplot error."""
+   & Kerswell through Lube et al.'s runout at a = 3.2, and refuses an
+   unknown kind or a bad range naming what it takes (a range where a law or
+   the aspect ratio is not finite too, with no row printed); the sweep's and
+   the axisymmetric tutorial's gnuplot figures draw those curves beside a
+   table's rows without a gnuplot error."""
 
 import glob
 import math
@@ -339,9 +341,11 @@ def deposit_law_figures(top):
           and any(abs(r[0] - 0.74) < 1e-6 for r in rows),
           "axisymmetric: 3 columns, Lajeunesse's height standing at 0.74 above a = 0.74, the break point drawn")
     for args, named in ((("sideways", "1", "2"), "plane axisymmetric"), (("plane", "0", "2"), "A_MIN"),
-                        (("plane", "3", "2"), "below A_MAX"), (("plane", "1"), "usage")):
+                        (("plane", "3", "2"), "below A_MAX"), (("plane", "1"), "usage"),
+                        (("plane", "0.5", "1e308"), "not a finite number"),
+                        (("axisymmetric", "1e-320", "1"), "not a finite number")):
         code, out = script(os.path.join(ROOT, "bin", "depositLawCurves"), *args)
-        check(code == 1 and named in out and "Traceback" not in out,
+        check(code == 1 and named in out and "Traceback" not in out and len(out.strip().splitlines()) == 1,
               "depositLawCurves %s: refused naming %s (%s)" % (" ".join(args), named, out.strip()[-160:]))
     for tutorial, table, kind, low, high, gp, data, run in (
             ("aspectRatioSweep", "sweepTable", "plane", 0.4, 15, "sweep.gp", "sweep.dat", "channel_a3.2_s0.004"),

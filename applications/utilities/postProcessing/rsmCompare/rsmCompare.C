@@ -37,6 +37,7 @@
 #include <iomanip>
 #include <iostream>
 #include <locale>
+#include <optional>
 #include <sstream>
 
 using namespace gsph;
@@ -313,21 +314,28 @@ int main(int argc, char** argv)
             }
 
             const std::string table = tableText(referenceName, tauC, times, references, runs);
+            // Found before any file is written: without gnuplot the plots fail, and the data would be left.
+            std::optional<Gnuplot> gnuplot;
+            if (!app.options().count("noPlots"))
+            {
+                gnuplot.emplace(caseDir/"postProcessing/plots");
+            }
             const fs::path outDir = caseDir/"postProcessing"/name;
             fs::create_directories(outDir);
             AtomicDirectory::writeFileAtomic(outDir/"rsmTable.dat", table);
             std::cout << table << "\nWrote " << (outDir/"rsmTable.dat").string() << "\n";
 
-            // The heights the RSM is made of, and their plots.
-            const Gnuplot gnuplot(caseDir/"postProcessing/plots");
+            // The heights the RSM is made of, all written before their plots.
             for (std::size_t c = 0; c < times.size(); ++c)
             {
                 AtomicDirectory::writeFileAtomic
                 (
                     outDir/("stations_" + times[c].label + ".dat"), stationsText(c, times, references, runs)
                 );
-                if (app.options().count("noPlots")) continue;
-                const fs::path png = gnuplot.plot(name + "_" + times[c].label, plotScript(c, times, references, runs));
+            }
+            for (std::size_t c = 0; gnuplot && c < times.size(); ++c)
+            {
+                const fs::path png = gnuplot->plot(name + "_" + times[c].label, plotScript(c, times, references, runs));
                 std::cout << "Wrote " << png.string() << "\n";
             }
             std::cout << "\n" << app.timesLine() << "\n\nEnd\n";

@@ -107,6 +107,25 @@ SurfaceProfile sampleTime
     (
         particles.position, particles.type, s.spacing, s.origin, s.binWidth
     );
+    if (profile.stations().size() < 2)
+    {
+        throw FatalError
+        (
+            "no material particle lies at or beyond the origin of the section (" + s.describe() + ") at time "
+          + timeName + ": expected the origin at the back wall of the material, or before it",
+            FatalError::inFile(s.dictFile) + ", key 'origin'"
+        );
+    }
+    // A column collapses around its axis, so material stays on it.
+    if (s.section.kind() == SurfaceSection::Kind::radial && !(profile.backHeight() > 0))
+    {
+        throw FatalError
+        (
+            "the radial section (" + s.describe() + ") holds no material on its axis at time " + timeName
+          + ": expected the origin on the axis of the column",
+            FatalError::inFile(s.dictFile) + ", key 'origin'"
+        );
+    }
     const auto& heights = profile.heights();
     if (std::any_of(heights.begin(), heights.end(), [](scalar h) { return h < 0; }))
     {
@@ -409,6 +428,12 @@ int main(int argc, char** argv)
             }
             const std::vector<ParticleSnapshot> snapshots = ParticleSnapshot::readAll(caseDir, times, s);
             profiles.merge(readEarlierSamples(caseDir, times, selected, s));
+            // Before any file is written too: without gnuplot the plots fail, and the data would be left.
+            std::optional<Gnuplot> gnuplot;
+            if (!app.options().count("noPlots"))
+            {
+                gnuplot.emplace(caseDir/"postProcessing/plots");
+            }
             for (const auto& [file, text] : pending)
             {
                 fs::create_directories(file.parent_path());
@@ -433,11 +458,6 @@ int main(int argc, char** argv)
                 std::cout << "\nNo deposit: the final time " << times.back().second << " is not sampled yet\n";
             }
 
-            std::optional<Gnuplot> gnuplot;
-            if (!app.options().count("noPlots"))
-            {
-                gnuplot.emplace(caseDir/"postProcessing/plots");
-            }
             for (const ParticleSnapshot& snap : snapshots)
             {
                 std::cout << "\n";

@@ -441,14 +441,22 @@ int main(int argc, char** argv)
             const scalar hFactor = systemEntry(caseDir, "sphSchemes", "hFactor", 1.3);
             const scalar courant = systemEntry(caseDir, "controlDict", "maxCo", 0.2);
 
+            // Checked before 0/ is written, so that a record that cannot be written leaves nothing.
+            const std::filesystem::path record = caseDir/"constant/particleProperties";
+            if (std::filesystem::exists(record) && !std::filesystem::is_regular_file(record))
+            {
+                throw FatalError
+                (
+                    "cannot write particleGen's record of the particles there: expected a file or nothing, "
+                    "found a folder or another kind of entry",
+                    FatalError::inFile(record)
+                );
+            }
             TimeDirectory initial;
             initial.fields = p.stateFields();
             initial.state["deltaT"] = 0;
             initial.write(caseDir, WriteFormat::binary, 6);
-            AtomicDirectory::writeFileAtomic
-            (
-                caseDir/"constant/particleProperties", particleProperties(p, nMaterial, dx, h0, l0, gateGroup)
-            );
+            AtomicDirectory::writeFileAtomic(record, particleProperties(p, nMaterial, dx, h0, l0, gateGroup));
 
             std::cout << std::setprecision(6)
                       << "Particles\n"
