@@ -389,6 +389,8 @@ void Dictionary::Parser::parseSubDict(Dictionary& dict, const Token& key, bool f
                 );
             }
             child.getChoiceOrDefault("format", "ascii", {"ascii"});
+            // OpenFOAM's header entries: a misspelt one is an error as in any other block.
+            child.checkKeys({"version", "format", "class", "object", "location", "note", "arch"});
             dict.header_ = std::make_shared<const Dictionary>(std::move(child));
         }
         return;

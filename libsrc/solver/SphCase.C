@@ -155,6 +155,8 @@ SphCase SphCase::readAt
     );
 
     const Dictionary particleProps = readDict(caseDir, "constant/particleProperties");
+    // The entries particleGen writes: a misspelt count would skip the check of the particles against it.
+    particleProps.checkKeys({"spacing", "nMaterial", "nBoundary", "materialMass", "h0", "l0", "gateGroup"});
     const scalar spacing = particleProps.getBounded<double>("spacing", 1e-9, 1e6);
 
     const Dictionary schemesDict = readDict(caseDir, "system/sphSchemes");

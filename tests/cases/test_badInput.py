@@ -627,6 +627,11 @@ def defects():
                and append(c, GEN, "\nwallGroups\n{\n    left 3;\n}\n") and None, GEN, "gate/group", ["left wall"]))
     add(Defect("particleProperties: a spacing not the particles'", S,
                lambda c: set_value(c, PPROPS, "spacing", "0.004"), PPROPS, "spacing", ["not of this spacing"]))
+    add(Defect("particleProperties: nMaterial misspelt", S,
+               lambda c: replace(c, PPROPS, "nMaterial ", "nMaterials"), PPROPS, "nMaterials", ["nMaterial"]))
+    add(Defect("controlDict: a FoamFile header entry misspelt", S,
+               lambda c: replace(c, CONTROL, "    format      ascii;", "    formt       ascii;"), CONTROL, "formt",
+               ["did you mean 'format'"]))
     add(Defect("particleProperties: nMaterial not the particles'", S,
                lambda c: set_value(c, PPROPS, "nMaterial", "999"), PPROPS, "nMaterial",
                ["material particles, not the 999 that particleGen recorded"]))

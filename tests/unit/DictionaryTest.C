@@ -185,6 +185,11 @@ TEST(Dictionary, readsTheFoamFileHeaderApartFromTheEntries)
         "FoamFile { version 2.0; }\nFoamFile { version 2.0; }\na 1;\n",
         {"duplicate", "FoamFile", "line 2"}
     );
+    expectParseError
+    (
+        "FoamFile\n{\n    version 2.0;\n    formt ascii;\n}\na 1;\n",
+        {"unknown key 'formt'", "did you mean 'format'", "line 4", "key 'FoamFile/formt'"}
+    );
 }
 
 TEST(Dictionary, readsVectorsAndNestedLists)
