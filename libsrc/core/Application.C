@@ -71,7 +71,13 @@ Application::Application
     if (caseDir_.filename().empty()) caseDir_ = caseDir_.parent_path();
     if (!std::filesystem::is_directory(caseDir_))
     {
-        throw FatalError("case folder '" + caseDir_.string() + "' does not exist", "-case");
+        throw FatalError
+        (
+            "case folder '" + caseDir_.string() + "' "
+          + (std::filesystem::exists(caseDir_) ? "is not a folder (give the case's folder, not a file in it)"
+                                               : "does not exist"),
+            "-case"
+        );
     }
 }
 

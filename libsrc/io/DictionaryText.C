@@ -61,6 +61,8 @@ bool readText(const fs::path& file, std::string& text)
         return false;
     }
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // A UTF-8 byte-order mark, which some editors write, is no part of the first key.
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
     return !in.bad();
 }
 

@@ -21,7 +21,7 @@ std::string joinPath(const std::string& path, const std::string& key);
 //- The words separated by single spaces, or "(none)" if there are none.
 std::string joinWords(const std::vector<std::string>& words);
 
-//- The text of a file, or false if it cannot be read.
+//- The text of a file (a leading UTF-8 byte-order mark dropped), or false if it cannot be read.
 bool readText(const std::filesystem::path& file, std::string& text);
 
 //- The canonical form of an existing path (for include-cycle detection).

@@ -9,6 +9,7 @@ to any file of the case.  particleGen errors leave no 0/ directory."""
 import os
 import re
 import shutil
+import subprocess
 import sys
 import time
 
@@ -612,6 +613,9 @@ def defects():
                lambda c: set_binary(c, "0/density", 5, "<d", -1550.0), "0", None, ["density"]))
     add(Defect("constant/particleProperties a folder", G,
                lambda c: os.makedirs(path_of(c, PPROPS)), PPROPS, None, ["a folder"]))
+    add(Defect("particleGenDict: a wall named twice", G,
+               lambda c: replace(c, GEN, "walls       (left right bottom);", "walls       (left left bottom);"),
+               GEN, "walls", ["named twice"]))
     add(Defect("particleGenDict: a gate through the column", G,
                lambda c: replace(c, GEN, "x       0.053;", "x       0.03;"), GEN, "gate/x", ["cuts the material"]))
     add(Defect("particleGenDict: spacing larger than the tank", G,
@@ -724,6 +728,22 @@ def main():
             out = run("particleGen", case, *args, expect=1)
             check("FATAL ERROR" in out and words in out and not os.path.exists(os.path.join(case, "0")),
                   "particleGen %s: refused (%s), nothing written" % (" ".join(args), words))
+        # A file given as the case: named as what it is.
+        control = os.path.join(base_solver, CONTROL)
+        proc = subprocess.run([os.path.join(BIN, "granularSPHFoam"), "-case", control], stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT)
+        out = proc.stdout.decode(errors="replace")
+        check(proc.returncode == 1 and "is not a folder" in out and "-case" in out,
+              "granularSPHFoam -case on a file: refused, saying it is not a folder (%s)" % out.strip()[-160:])
+        # A byte-order mark before the header, as some editors write: read as the same dictionary.
+        marked = os.path.join(work, "byteOrderMark")
+        shutil.copytree(base_solver, marked)
+        with open(os.path.join(marked, CONTROL), "rb") as f:
+            text = f.read()
+        with open(os.path.join(marked, CONTROL), "wb") as f:
+            f.write(b"\xef\xbb\xbf" + text)
+        out = run("granularSPHFoam", marked)
+        check("End" in out, "a controlDict that starts with a UTF-8 byte-order mark is read as without it")
 
         battery = defects()
         failed = [x.name for x in battery if not try_defect(x, base_solver, base_gen, work)]

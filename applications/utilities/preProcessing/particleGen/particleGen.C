@@ -65,17 +65,21 @@ void checkSpacing(const Dictionary& dict, const AxisBox& tank, const LatticeSett
     }
 }
 
-//- The faces that have walls (default: left, right, bottom); error at walls for an unknown face.
+//- The faces that have walls (default: left, right, bottom); error at walls for an unknown face or one named twice.
 std::vector<std::string> readWalls(const Dictionary& dict)
 {
     std::vector<std::string> walls{"left", "right", "bottom"};
     if (dict.found("walls")) walls = dict.get<std::vector<std::string>>("walls");
     const std::vector<std::string> faces = TankFaces::all();
-    for (const auto& w : walls)
+    for (auto w = walls.begin(); w != walls.end(); ++w)
     {
-        if (std::find(faces.begin(), faces.end(), w) == faces.end())
+        if (std::find(faces.begin(), faces.end(), *w) == faces.end())
         {
-            throw FatalError("unknown wall '" + w + "'; valid choices are: " + TankFaces::list(), dict.where("walls"));
+            throw FatalError("unknown wall '" + *w + "'; valid choices are: " + TankFaces::list(), dict.where("walls"));
+        }
+        if (std::find(walls.begin(), w, *w) != w)
+        {
+            throw FatalError("the wall '" + *w + "' is named twice; expected each face once", dict.where("walls"));
         }
     }
     return walls;
