@@ -271,24 +271,33 @@ def table_scripts(top):
 
 
 def speed_error_table(top, run):
-    """bin/speedErrorTable prints a run's row from its solver log, deposit.dat and the comparison -rsm names,
-    wherever -rsm stands among the folders; a bad option, -rsm without a name, or no folder is refused."""
+    """bin/speedErrorTable prints a run's row from its solver log, deposit.dat and the comparison -rsm names
+    (at the times that comparison has), wherever -rsm stands among the folders; a bad option, -rsm without a
+    name, no folder, or runs compared at different times are refused."""
     with open(os.path.join(run, "log.granularSPHFoam"), "w") as f:
         f.write("    particles            : 1164 (material 546, boundary 618)\n    steps                : 24374\n"
                 "    wall time            : 6.9 s\n    particle-steps per s : 4.1e+06\n")
-    for name, rsms in (("rsmCompare", "0.1 0.2 0.3 0.4"), ("rsmCompareFinest", "0.01 0.02 0.03 0.04")):
+    for name, times, rsms in (("rsmCompare", "t=1 t=2 t=3 final", "0.1 0.2 0.3 0.4"),
+                              ("rsmCompareFinest", "t=1 t=2 t=3 final", "0.01 0.02 0.03 0.04"),
+                              ("twoTimes", "t=1 final", "0.5 0.6")):
         os.makedirs(os.path.join(run, "postProcessing", name))
         with open(os.path.join(run, "postProcessing", name, "rsmTable.dat"), "w") as f:
-            f.write("# run particles material t=1 t=2 t=3 final\nrun 1164 546 %s\n" % rsms)
+            f.write("# run particles material %s\nrun 1164 546 %s\n" % (times, rsms))
     table = os.path.join(ROOT, "bin", "speedErrorTable")
     for args, rsms in (((run,), "0.1 0.2 0.3 0.4"), (("-rsm", "rsmCompareFinest", run), "0.01 0.02 0.03 0.04"),
-                       ((run, "-rsm", "rsmCompareFinest"), "0.01 0.02 0.03 0.04")):
+                       ((run, "-rsm", "rsmCompareFinest"), "0.01 0.02 0.03 0.04"), ((run, "-rsm", "twoTimes"), "0.5 0.6")):
         code, out = script(table, *args)
         rows = [l.split() for l in out.splitlines() if not l.startswith("#")]
+        labels = "RSM t=1 final" if "twoTimes" in args else "RSM t=1 2 3 final"
         check(code == 0 and len(rows) == 1 and rows[0][1:7] == ["1164", "24374", "6.9", "4.1e+06", "0.198613", "0.0812251"]
-              and " ".join(rows[0][7:]) == rsms,
+              and " ".join(rows[0][7:]) == rsms and out.splitlines()[0].endswith(labels),
               "speedErrorTable %s: the run's row with the RSMs %s (%s)" % (" ".join(args[-2:]), rsms, out.strip()[-200:]))
+    other = os.path.join(top, "otherTimes")
+    shutil.copytree(run, other)
+    shutil.rmtree(os.path.join(other, "postProcessing", "rsmCompare"))
+    shutil.copytree(os.path.join(other, "postProcessing", "twoTimes"), os.path.join(other, "postProcessing", "rsmCompare"))
     for args, named in (((run, "-bogus"), "unknown option '-bogus'"), ((run, "-rsm"), "-rsm takes"),
+                        ((run, other), "same times"),
                         (("-rsm", "rsmCompare"), "usage"), ((run, "-rsm", "missing"), "missing")):
         code, out = script(table, *args)
         check(code != 0 and named in out and "Traceback" not in out,
