@@ -2,6 +2,7 @@
 
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "io/TimeDirectory.H"
 #include "parallel/Communicator.H"
 #include "particles/ParticleSet.H"
@@ -161,7 +162,7 @@ void Outlets::restore(const TimeDirectory& start)
     {
         throw FatalError
         (
-            "expected the mass removed by the outlets, zero or more, found " + std::to_string(mass_),
+            "expected the mass removed by the outlets, zero or more, found " + dictionaryText::numberText(mass_),
             start.whereState("outletMass")
         );
     }
@@ -170,7 +171,7 @@ void Outlets::restore(const TimeDirectory& start)
         throw FatalError
         (
             "expected the number of particles removed by the outlets, a whole number of zero or more, found "
-          + std::to_string(removed),
+          + dictionaryText::numberText(removed),
             start.whereState("outletParticles")
         );
     }

@@ -1,5 +1,6 @@
 #include "io/DictionaryText.H"
 
+#include <charconv>
 #include <fstream>
 #include <iterator>
 #include <system_error>
@@ -45,6 +46,14 @@ std::string joinWords(const std::vector<std::string>& words)
         text += " " + words[i];
     }
     return text;
+}
+
+
+std::string numberText(double value)
+{
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    return std::string(buffer, result.ptr);
 }
 
 

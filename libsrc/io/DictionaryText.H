@@ -21,6 +21,9 @@ std::string joinPath(const std::string& path, const std::string& key);
 //- The words separated by single spaces, or "(none)" if there are none.
 std::string joinWords(const std::vector<std::string>& words);
 
+//- The shortest text that reads back as exactly value.
+std::string numberText(double value);
+
 //- The text of a file (a leading UTF-8 byte-order mark dropped), or false if it cannot be read.
 bool readText(const std::filesystem::path& file, std::string& text);
 

@@ -152,7 +152,7 @@ TimeDirectory TimeDirectory::read(const std::filesystem::path& dir)
         result.stateFile = uniform;
         for (const auto& key : dict.keys())
         {
-            if (key == "value" || key == "index" || key == "FoamFile") continue;
+            if (key == "value" || key == "index") continue;
             result.state[key] = dict.get<double>(key);
             result.stateWhere[key] = dict.where(key);
         }

@@ -2,6 +2,7 @@
 
 #include "core/FatalError.H"
 #include "io/AtomicDirectory.H"
+#include "io/DictionaryText.H"
 
 #include <algorithm>
 #include <charconv>
@@ -26,14 +27,6 @@ namespace
 
 static_assert(dim >= 1 && dim <= 3, "VTK points have at most three coordinates");
 static_assert(sizeof(int) == sizeof(std::int32_t), "label fields are written as Int32");
-
-//- Shortest text that reads back as exactly value.
-std::string exactText(scalar value)
-{
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    return std::string(buffer, result.ptr);
-}
 
 //- Parse the whole of text as a finite scalar.
 bool parseFinite(const std::string& text, scalar& value)
@@ -252,7 +245,7 @@ void VtkWriter::write(scalar t, const std::vector<Vector>& points, const FieldDa
         << "  <PolyData>\n"
         << "    <FieldData>\n"
         << "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">"
-        << exactText(t) << "</DataArray>\n"
+        << dictionaryText::numberText(t) << "</DataArray>\n"
         << "    </FieldData>\n"
         << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
         << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
@@ -408,7 +401,7 @@ std::string VtkWriter::collection(const std::vector<Entry>& entries)
         << "  <Collection>\n";
     for (const Entry& entry : entries)
     {
-        xml << "    <DataSet timestep=\"" << exactText(entry.time) << "\" group=\"\" part=\""
+        xml << "    <DataSet timestep=\"" << dictionaryText::numberText(entry.time) << "\" group=\"\" part=\""
             << entry.part << "\" file=\"" << xmlEscaped(entry.file) << "\"/>\n";
     }
     xml << "  </Collection>\n"

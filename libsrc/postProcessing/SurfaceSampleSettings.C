@@ -42,6 +42,7 @@ SurfaceSampleSettings SurfaceSampleSettings::read(const fs::path& caseDir)
     const Vector origin = dict.getOrDefault<Vector>("origin", Vector::Zero());
     SurfaceSampleSettings s(CollapseScales::read(caseDir), SurfaceSection(dict, origin), origin);
     s.dictFile = dictFile;
+    s.originWhere = dict.found("origin") ? dict.where("origin") : FatalError::inFile(dictFile) + ", key 'origin'";
     s.spacing = particles.getBounded<double>("spacing", 1e-12, big);
     // Bins from a tenth of a spacing (a few particles' tops each) to ten spacings.
     s.binWidth = dict.getOrDefaultBounded<double>("binWidth", s.spacing, 0.1*s.spacing, 10*s.spacing);

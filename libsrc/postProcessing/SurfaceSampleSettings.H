@@ -49,6 +49,8 @@ struct SurfaceSampleSettings
     std::vector<scalar> snapshotTimes;
     //- The file these settings were read from (system/surfaceSampleDict; it may be absent).
     std::filesystem::path dictFile;
+    //- Where the origin was given (file, line, key), or the file and the key if it was not.
+    std::string originWhere;
 };
 
 } // namespace gsph

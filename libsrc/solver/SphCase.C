@@ -7,6 +7,7 @@
 #include "parallel/ProcessorDirectories.H"
 #include "solver/StartChecks.H"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -236,7 +237,18 @@ SphCase SphCase::readAt
     // Carried model state (e.g. the stress of stressRelaxation, the time
     // scheme's history) from the start time.
     ParticleSet& p = c.system->particles();
+    // The treatment's fields come first; the scheme adds its own and its history of them.
+    const std::vector<std::string> treatmentFields = p.extraNames;
     c.integrator->initialise(p);
+    const std::vector<std::string> schemeFields = c.integrator->ownFields();
+    std::vector<std::string> schemeHistory;
+    for (size_t k = treatmentFields.size(); k < p.extraNames.size(); ++k)
+    {
+        if (std::find(schemeFields.begin(), schemeFields.end(), p.extraNames[k]) == schemeFields.end())
+        {
+            schemeHistory.push_back(p.extraNames[k]);
+        }
+    }
     std::vector<std::string> missing;
     Communicator::world().onEveryRank([&]
     {
@@ -271,7 +283,7 @@ SphCase SphCase::readAt
             }
             p.extra[k] = found->second;
         }
-        startChecks::checkCarriedFields(p.extraNames, c.integrator->ownFields(), missing, c.start.timeIndex, startDir);
+        startChecks::checkCarriedFields(treatmentFields, schemeFields, schemeHistory, missing, c.start.timeIndex, startDir);
     });
     c.integrator->restore(c.start, missing.empty());
     c.system->boundaries().outlets().restore(c.start);

@@ -4,6 +4,7 @@
 #include "boundaries/Outlets.H"
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "io/TimeDirectory.H"
 #include "parallel/Communicator.H"
 #include "particles/ParticleSet.H"
@@ -130,27 +131,35 @@ void checkParticleRecord
 
 void checkCarriedFields
 (
-    const std::vector<std::string>& all,
-    const std::vector<std::string>& schemeOwn,
+    const std::vector<std::string>& treatmentFields,
+    const std::vector<std::string>& schemeFields,
+    const std::vector<std::string>& schemeHistory,
     const std::vector<std::string>& missing,
     long startIndex,
     const std::filesystem::path& startDir
 )
 {
-    CarriedFields treatment{"stress treatment", {}};
-    CarriedFields scheme{"time scheme", {}};
-    for (const auto& name : all)
-    {
-        const bool own = std::find(schemeOwn.begin(), schemeOwn.end(), name) != schemeOwn.end();
-        (own ? scheme : treatment).names.push_back(name);
-    }
-    for (const CarriedFields& fields : {treatment, scheme})
+    const auto absentOf = [&](const std::vector<std::string>& names)
     {
         std::vector<std::string> absent;
-        for (const auto& name : fields.names)
+        for (const auto& name : names)
         {
             if (std::find(missing.begin(), missing.end(), name) != missing.end()) absent.push_back(name);
         }
+        return absent;
+    };
+    const bool treatmentFound = absentOf(treatmentFields).empty();
+    const bool schemeFound = absentOf(schemeFields).empty();
+    // The scheme's history of the treatment's fields goes with both: needed where both were found.
+    std::vector<std::string> scheme = schemeFields;
+    if (treatmentFound && schemeFound && !schemeFields.empty())
+    {
+        scheme.insert(scheme.end(), schemeHistory.begin(), schemeHistory.end());
+    }
+    for (const CarriedFields& fields : {CarriedFields{"stress treatment", treatmentFields},
+                                        CarriedFields{"time scheme", scheme}})
+    {
+        const std::vector<std::string> absent = absentOf(fields.names);
         if (!absent.empty() && absent.size() < fields.names.size() && startIndex > 0)
         {
             throw FatalError
@@ -162,7 +171,7 @@ void checkCarriedFields
                 FatalError::inDirectory(startDir)
             );
         }
-        if (!absent.empty() && startIndex > 0)
+        if (!absent.empty() && startIndex > 0 && Communicator::world().master())
         {
             std::cout << "Note: the start time holds none of the fields of the " << fields.model << " ("
                       << absent.front() << " ...); they start afresh, so the run does not follow the one that"
@@ -173,7 +182,6 @@ void checkCarriedFields
 
 void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator, const Outlets& outlets)
 {
-    if (start.timeIndex == 0) return;
     // The entries SolverRun writes with every time, then the scheme's and the outlets'.
     std::vector<std::string> kept{"deltaT", "restSince"};
     for (const auto& entry : integrator.state()) kept.push_back(entry.first);
@@ -181,34 +189,48 @@ void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator,
     {
         for (const auto& entry : outlets.state()) kept.push_back(entry.first);
     }
-    for (const std::string& key : {std::string("restSince"), std::string("outletMass"), std::string("outletParticles")})
-    {
-        if (std::find(kept.begin(), kept.end(), key) != kept.end() && !start.state.count(key))
-        {
-            throw FatalError
-            (
-                "missing: the run state that every written time holds; resumed from here, the run would not"
-                " follow the one that wrote it",
-                start.whereState(key)
-            );
-        }
-    }
-    const scalar restSince = start.state.at("restSince");
-    if (restSince != -1 && !(restSince >= 0 && restSince <= start.time))
+    if (start.timeIndex > 0 && !start.state.count("restSince"))
     {
         throw FatalError
         (
-            "expected the time the material came to rest, up to the start time " + std::to_string(start.time)
-          + ", or -1 (not at rest), found " + std::to_string(restSince),
+            "missing: the rest timer, which every time a run writes holds; resumed from here, the run would"
+            " not follow the one that wrote it",
+            start.whereState("restSince")
+        );
+    }
+    // Outlets added for the resumed run start with nothing removed; one count without the other is damage.
+    if (outlets.any() && start.timeIndex > 0 && start.state.count("outletMass") != start.state.count("outletParticles"))
+    {
+        const std::string absent = start.state.count("outletMass") ? "outletParticles" : "outletMass";
+        throw FatalError
+        (
+            "missing: the outlets' record holds the mass removed or the particles removed, not both; resumed"
+            " from here, the run would not follow the one that wrote it",
+            start.whereState(absent)
+        );
+    }
+    if (outlets.any() && start.timeIndex > 0 && !start.state.count("outletMass") && Communicator::world().master())
+    {
+        std::cout << "Note: the start time holds no outlets' record (outletMass, outletParticles): the outlets"
+                  << " start with nothing removed\n\n";
+    }
+    const auto restSince = start.state.find("restSince");
+    if (restSince != start.state.end() && restSince->second != -1
+        && !(restSince->second >= 0 && restSince->second <= start.time))
+    {
+        throw FatalError
+        (
+            "expected the time the material came to rest, up to the start time " + dictionaryText::numberText(start.time)
+          + ", or -1 (not at rest), found " + dictionaryText::numberText(restSince->second),
             start.whereState("restSince")
         );
     }
     const auto deltaT = start.state.find("deltaT");
-    if (deltaT != start.state.end() && !(deltaT->second > 0))
+    if (deltaT != start.state.end() && !(deltaT->second > 0) && start.timeIndex > 0)
     {
         throw FatalError
         (
-            "expected the last step's size, a positive number, found " + std::to_string(deltaT->second),
+            "expected the last step's size, a positive number, found " + dictionaryText::numberText(deltaT->second),
             start.whereState("deltaT")
         );
     }

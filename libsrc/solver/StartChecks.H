@@ -44,25 +44,30 @@ void checkParticleRecord
 
 //- A run writes each model's fields together: error naming the directory if
 //- a time written after step 0 holds some of one model's fields without the
-//- others (the stress treatment's fields with the time scheme's history of
-//- them; the scheme's own fields). A model's fields all absent (a model
-//- changed for the resumed run) start afresh, with a note; initial conditions
-//- (step 0) may give any of them (an initial stress), the rest start afresh.
+//- others (the stress treatment's fields; the time scheme's own, with its
+//- history of the treatment's fields where it holds both). A model's fields
+//- all absent (a model changed for the resumed run: another treatment, or
+//- another time scheme) start afresh, with a note, and so does the scheme's
+//- history of fields that start afresh; initial conditions (step 0) may give
+//- any of them (an initial stress), the rest start afresh.
 void checkCarriedFields
 (
-    const std::vector<std::string>& all,
-    const std::vector<std::string>& schemeOwn,
+    const std::vector<std::string>& treatmentFields,
+    const std::vector<std::string>& schemeFields,
+    const std::vector<std::string>& schemeHistory,
     const std::vector<std::string>& missing,
     long startIndex,
     const std::filesystem::path& startDir
 );
 
-//- The run state of a time written after step 0 (its uniform/time): error
-//- naming the file, line and key if the rest timer (restSince) is absent or
-//- neither -1 nor a time up to the start, if the last step (deltaT) is not
-//- positive, or if the outlets' record is absent where the case has outlets
-//- (the scheme and the outlets check their own values); a note names any
-//- entry this run neither reads nor writes (another model's: ignored).
+//- The run state of the start time (its uniform/time): error naming the
+//- file, line and key if the rest timer (restSince) is neither -1 nor a time
+//- up to the start, or, after step 0, if it is absent, if the last step
+//- (deltaT) is not positive, or if the outlets' record holds one of its two
+//- counts without the other (none: outlets added for the resumed run, which
+//- start with nothing removed, with a note); the scheme and the outlets check
+//- their own values. A note names any entry this run neither reads nor
+//- writes (another model's, or a misspelt one: ignored).
 void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator, const Outlets& outlets);
 
 } // namespace startChecks

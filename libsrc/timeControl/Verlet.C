@@ -2,6 +2,7 @@
 
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "io/TimeDirectory.H"
 #include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleType.H"
@@ -162,6 +163,8 @@ void Verlet::restore(const TimeDirectory& start, bool historyFound)
     sinceEuler_ = 0;
     if (!historyFound) return;
     const auto found = start.state.find(counterKey);
+    // Initial conditions that give a history (particleGen writes none) start a cycle.
+    if (found == start.state.end() && start.timeIndex == 0) return;
     if (found == start.state.end())
     {
         throw FatalError
@@ -177,7 +180,7 @@ void Verlet::restore(const TimeDirectory& start, bool historyFound)
         throw FatalError
         (
             "expected the steps since the last Euler step, a whole number of zero or more, found "
-          + std::to_string(steps),
+          + dictionaryText::numberText(steps),
             start.whereState(counterKey)
         );
     }

@@ -118,7 +118,9 @@ def replace_texts(case, relative, replacements):
 def run(app, case, *args, threads=1, expect=0, timeout=900, env=None):
     """Run an application on case (env: entries that replace the environment's); check its exit code;
     return its output."""
-    env = dict(os.environ, OMP_NUM_THREADS=str(threads), **(env or {}))
+    settings = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    settings.update(env or {})
+    env = settings
     proc = subprocess.run([os.path.join(BIN, app), "-case", case] + list(args),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=env,
                           timeout=timeout)

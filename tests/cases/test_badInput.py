@@ -632,7 +632,8 @@ def defects():
     add(Defect("particleProperties: a spacing not the particles'", S,
                lambda c: set_value(c, PPROPS, "spacing", "0.004"), PPROPS, "spacing", ["not of this spacing"]))
     add(Defect("particleProperties: nMaterial misspelt", S,
-               lambda c: replace(c, PPROPS, "nMaterial ", "nMaterials"), PPROPS, "nMaterials", ["nMaterial"]))
+               lambda c: replace(c, PPROPS, "nMaterial ", "nMaterials"), PPROPS, "nMaterials",
+               ["did you mean 'nMaterial'"]))
     add(Defect("controlDict: a FoamFile header entry misspelt", S,
                lambda c: replace(c, CONTROL, "    format      ascii;", "    formt       ascii;"), CONTROL, "formt",
                ["did you mean 'format'"]))

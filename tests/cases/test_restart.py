@@ -6,6 +6,8 @@ with a carried stress (granular a = 3.2 collapse, elastoPlastic: the stress
 leaps with the velocity) and without (water dam break), whose level n-1 and
 Euler cycle are written with every time.  startFrom startTime with the startTime
 of a written time resumes from that time and again ends bit for bit identical;
+a time written by the predictor-corrector resumed with Verlet starts the
+scheme's history afresh with a note and keeps the stress;
 startFrom startTime with a time that was not written is a fatal error, and so
 is a start time whose run state is another time's or missing, has no place in
 the Euler cycle beside its history, a negative step index or a rest time after
@@ -217,6 +219,18 @@ def main():
         out = run("granularSPHFoam", changed_model)
         check("none of the fields of the stress treatment" in out and times(changed_model)[-1] == T,
               "viscosityCap resumed as elastoPlastic: the stress starts afresh with a note, and the run ends at %s" % T)
+        # The time scheme changed: written by the predictor-corrector (no history), resumed with Verlet.
+        changed_scheme = copy_case(base, top, "changedScheme")
+        set_entry(changed_scheme, "system/sphSchemes", "timeScheme", "predictorCorrector")
+        set_entry(changed_scheme, CONTROL, "endTime", HALF)
+        run("granularSPHFoam", changed_scheme)
+        set_entry(changed_scheme, "system/sphSchemes", "timeScheme", "verlet")
+        set_entry(changed_scheme, CONTROL, "endTime", T)
+        out = run("granularSPHFoam", changed_scheme)
+        check("none of the fields of the time scheme" in out and "stress treatment" not in out
+              and times(changed_scheme)[-1] == T,
+              "predictorCorrector resumed as verlet: the scheme's history starts afresh with a note, the stress is"
+              " kept, and the run ends at %s" % T)
 
         # An entry of the run state that no model of this run keeps: a note naming it, and the run as before.
         noted = copy_case(full, top, "notedEntry")
@@ -244,7 +258,7 @@ def main():
                                                              "index -5;"), ("'index'", "-5")),
                 ("a rest time after the start", lambda d: resub_in(os.path.join(d, "uniform", "time"),
                                                                    r"restSince\s+\S+;", "restSince 5;"),
-                 ("'restSince'", "5"))):
+                 ("'restSince'", "found 5"))):
             damaged = copy_case(full, top, "damaged_" + label.replace(" ", "_").replace("'", ""))
             set_entry(damaged, CONTROL, "startFrom", "startTime")
             set_entry(damaged, CONTROL, "startTime", HALF)

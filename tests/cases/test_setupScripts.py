@@ -298,7 +298,7 @@ def speed_error_table(top, run):
     shutil.copytree(os.path.join(other, "postProcessing", "twoTimes"), os.path.join(other, "postProcessing", "rsmCompare"))
     for args, named in (((run, "-bogus"), "unknown option '-bogus'"), ((run, "-rsm"), "-rsm takes"),
                         ((run, other), "same times"),
-                        (("-rsm", "rsmCompare"), "usage"), ((run, "-rsm", "missing"), "missing")):
+                        (("-rsm", "rsmCompare"), "usage"), ((run, "-rsm", "missing"), "missing/rsmTable.dat")):
         code, out = script(table, *args)
         check(code != 0 and named in out and "Traceback" not in out,
               "speedErrorTable %s: refused naming %s, no traceback (%s)" % (" ".join(args[-2:]), named, out.strip()[-160:]))

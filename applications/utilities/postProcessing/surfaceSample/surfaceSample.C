@@ -113,7 +113,7 @@ SurfaceProfile sampleTime
         (
             "no material particle lies at or beyond the origin of the section (" + s.describe() + ") at time "
           + timeName + ": expected the origin at the back wall of the material, or before it",
-            FatalError::inFile(s.dictFile) + ", key 'origin'"
+            s.originWhere
         );
     }
     // A column collapses around its axis, so material stays on it.
@@ -123,7 +123,7 @@ SurfaceProfile sampleTime
         (
             "the radial section (" + s.describe() + ") holds no material on its axis at time " + timeName
           + ": expected the origin on the axis of the column",
-            FatalError::inFile(s.dictFile) + ", key 'origin'"
+            s.originWhere
         );
     }
     const auto& heights = profile.heights();
@@ -133,7 +133,7 @@ SurfaceProfile sampleTime
         (
             "the surface at time " + timeName + " lies below the bed height of the origin (" + s.describe()
           + "): expected the origin's height at or below the material's bed",
-            FatalError::inFile(s.dictFile) + ", key 'origin'"
+            s.originWhere
         );
     }
     std::ostringstream header;
