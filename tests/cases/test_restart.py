@@ -209,28 +209,24 @@ def main():
         same_time_directory(os.path.join(full, T), os.path.join(renamed, T),
                             "final time %s of the renamed copy resumed from %s" % (T, HALF))
 
-        # A model changed for the resumed run: its fields, all absent, start afresh, with a note.
-        changed_model = copy_case(base, top, "changedModel")
-        set_entry(changed_model, "constant/rheologyProperties", "stressTreatment", "viscosityCap")
-        set_entry(changed_model, CONTROL, "endTime", HALF)
-        run("granularSPHFoam", changed_model)
-        set_entry(changed_model, "constant/rheologyProperties", "stressTreatment", "elastoPlastic")
-        set_entry(changed_model, CONTROL, "endTime", T)
-        out = run("granularSPHFoam", changed_model)
-        check("none of the fields of the stress treatment" in out and times(changed_model)[-1] == T,
-              "viscosityCap resumed as elastoPlastic: the stress starts afresh with a note, and the run ends at %s" % T)
-        # The time scheme changed: written by the predictor-corrector (no history), resumed with Verlet.
-        changed_scheme = copy_case(base, top, "changedScheme")
-        set_entry(changed_scheme, "system/sphSchemes", "timeScheme", "predictorCorrector")
-        set_entry(changed_scheme, CONTROL, "endTime", HALF)
-        run("granularSPHFoam", changed_scheme)
-        set_entry(changed_scheme, "system/sphSchemes", "timeScheme", "verlet")
-        set_entry(changed_scheme, CONTROL, "endTime", T)
-        out = run("granularSPHFoam", changed_scheme)
-        check("none of the fields of the time scheme" in out and "stress treatment" not in out
-              and times(changed_scheme)[-1] == T,
-              "predictorCorrector resumed as verlet: the scheme's history starts afresh with a note, the stress is"
-              " kept, and the run ends at %s" % T)
+        # A model changed for the resumed run: its fields, all absent, start afresh, with a note: a
+        # treatment (viscosityCap carries no stress), or the time scheme (the predictor-corrector keeps no
+        # history), whose history of the stress starts afresh with it while the stress is kept.
+        for label, dictionary, key, first, then, note, kept in (
+                ("changedModel", "constant/rheologyProperties", "stressTreatment", "viscosityCap", "elastoPlastic",
+                 "none of the fields of the stress treatment", None),
+                ("changedScheme", "system/sphSchemes", "timeScheme", "predictorCorrector", "verlet",
+                 "none of the fields of the time scheme", "stress treatment")):
+            changed = copy_case(base, top, label)
+            set_entry(changed, dictionary, key, first)
+            set_entry(changed, CONTROL, "endTime", HALF)
+            run("granularSPHFoam", changed)
+            set_entry(changed, dictionary, key, then)
+            set_entry(changed, CONTROL, "endTime", T)
+            out = run("granularSPHFoam", changed)
+            check(note in out and (kept is None or kept not in out) and times(changed)[-1] == T,
+                  "%s resumed as %s: a note that its fields start afresh (%s), and the run ends at %s"
+                  % (first, then, "the stress kept" if kept else "the stress too", T))
 
         # An entry of the run state that no model of this run keeps: a note naming it, and the run as before.
         noted = copy_case(full, top, "notedEntry")
