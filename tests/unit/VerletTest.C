@@ -11,8 +11,9 @@
 //    through reordering: after a step, velocity0 and density0 of a particle
 //    are its velocity and density before the step, exactly;
 //  - state() and restore() carry the Euler cycle to a resumed run, which then
-//    follows the uninterrupted run bit for bit; a history without its place
-//    in the cycle, or a place that is not a whole number of steps, is refused;
+//    follows the uninterrupted run bit for bit; a history written after step
+//    0 without its place in the cycle, or a place that is not a whole number
+//    of steps, is refused;
 //  - a treatment's carried stress leaps with the velocity: a step's stress is
 //    the treatment's advance from level n-1 over 2 dt (from n over dt on an
 //    Euler step), and its level n-1 follows the particles like the others.
@@ -261,12 +262,19 @@ TEST(Verlet, AHistoryWithoutItsCycleIsAnError)
              {{"verletSteps", 3}}, {{"verletStepsSinceEuler", -1}}, {{"verletStepsSinceEuler", 2.5}}})
     {
         TimeDirectory written;
+        written.timeIndex = 10;
         written.state = state;
         auto resumed = integrator("verlet", "eulerInterval 40;");
         EXPECT_THROW(resumed->restore(written, true), FatalError);
         EXPECT_NO_THROW(resumed->restore(written, false));
     }
+    // Initial conditions (step 0) that give a history start a cycle without a counter.
+    TimeDirectory initial;
+    auto fresh = integrator("verlet", "eulerInterval 40;");
+    EXPECT_NO_THROW(fresh->restore(initial, true));
+    EXPECT_EQ(fresh->state().at("verletStepsSinceEuler"), 0);
     TimeDirectory written;
+    written.timeIndex = 10;
     written.state = {{"verletStepsSinceEuler", 45}};
     auto resumed = integrator("verlet", "eulerInterval 40;");
     resumed->restore(written, true);
