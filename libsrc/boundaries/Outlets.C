@@ -9,7 +9,6 @@
 #include "particles/ParticleType.H"
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -155,9 +154,7 @@ std::map<std::string, double> Outlets::state() const
 void Outlets::restore(const TimeDirectory& start)
 {
     const auto mass = start.state.find("outletMass");
-    const auto count = start.state.find("outletParticles");
     mass_ = mass == start.state.end() ? 0 : mass->second;
-    const double removed = count == start.state.end() ? 0 : count->second;
     if (!(mass_ >= 0))
     {
         throw FatalError
@@ -166,16 +163,8 @@ void Outlets::restore(const TimeDirectory& start)
             start.whereState("outletMass")
         );
     }
-    if (!(removed >= 0) || removed != std::floor(removed) || removed > 1e15)
-    {
-        throw FatalError
-        (
-            "expected the number of particles removed by the outlets, a whole number of zero or more, found "
-          + dictionaryText::numberText(removed),
-            start.whereState("outletParticles")
-        );
-    }
-    count_ = static_cast<long>(removed);
+    count_ = start.stateCount("outletParticles", "the number of particles removed by the outlets", 1e15)
+        .value_or(0);
 }
 
 } // namespace gsph

@@ -54,15 +54,6 @@ bool parseInteger(const std::string& text, T& value)
     return ec == std::errc() && last == end;
 }
 
-//- The shortest text that reads back as value.
-template<class T>
-std::string formatNumber(const T& value)
-{
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    return std::string(buffer, result.ptr);
-}
-
 //- Lower-case copy of text (ASCII only).
 std::string lowerCase(std::string text)
 {
@@ -628,7 +619,7 @@ T Dictionary::getBounded(const std::string& key, const T& lo, const T& hi) const
     {
         throw FatalError
         (
-            "expected a value in [" + formatNumber(lo) + ", " + formatNumber(hi) + "], found "
+            "expected a value in [" + dictionaryText::numberText(lo) + ", " + dictionaryText::numberText(hi) + "], found "
           + joined(valueEntry(key).tokens),
             where(key)
         );

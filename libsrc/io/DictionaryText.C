@@ -1,6 +1,5 @@
 #include "io/DictionaryText.H"
 
-#include <charconv>
 #include <fstream>
 #include <iterator>
 #include <system_error>
@@ -46,14 +45,6 @@ std::string joinWords(const std::vector<std::string>& words)
         text += " " + words[i];
     }
     return text;
-}
-
-
-std::string numberText(double value)
-{
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-    return std::string(buffer, result.ptr);
 }
 
 

@@ -1,7 +1,9 @@
 #pragma once
 // The text helpers that Dictionary and its Parser share: where an entry is
-// (file, line, key path), lists of words in messages, and reading a file.
+// (file, line, key path), lists of words and numbers in messages, and reading
+// a file.
 
+#include <charconv>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,8 +23,14 @@ std::string joinPath(const std::string& path, const std::string& key);
 //- The words separated by single spaces, or "(none)" if there are none.
 std::string joinWords(const std::vector<std::string>& words);
 
-//- The shortest text that reads back as exactly value.
-std::string numberText(double value);
+//- The shortest text that reads back as exactly value (any arithmetic type).
+template<class T>
+std::string numberText(const T& value)
+{
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+    return std::string(buffer, result.ptr);
+}
 
 //- The text of a file (a leading UTF-8 byte-order mark dropped), or false if it cannot be read.
 bool readText(const std::filesystem::path& file, std::string& text);

@@ -3,9 +3,11 @@
 #include "core/FatalError.H"
 #include "io/AtomicDirectory.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "io/FieldFile.H"
 #include "io/TimeName.H"
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -158,6 +160,22 @@ TimeDirectory TimeDirectory::read(const std::filesystem::path& dir)
         }
     }
     return result;
+}
+
+std::optional<long> TimeDirectory::stateCount(const std::string& key, const std::string& what, double most) const
+{
+    const auto found = state.find(key);
+    if (found == state.end()) return std::nullopt;
+    const scalar count = found->second;
+    if (!(count >= 0) || count != std::floor(count) || count > most)
+    {
+        throw FatalError
+        (
+            "expected " + what + ", a whole number of zero or more, found " + dictionaryText::numberText(count),
+            whereState(key)
+        );
+    }
+    return static_cast<long>(count);
 }
 
 std::string TimeDirectory::whereState(const std::string& key) const

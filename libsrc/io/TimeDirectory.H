@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace gsph
@@ -45,6 +46,10 @@ struct TimeDirectory
 
     //- Where the state entry key was read, or its file and the key for one that is absent.
     std::string whereState(const std::string& key) const;
+
+    //- The state entry key as a count (what: the message's name of it), absent if it is; error
+    //- naming where it was read unless it is a whole number from zero to most.
+    std::optional<long> stateCount(const std::string& key, const std::string& what, double most) const;
 };
 
 } // namespace gsph

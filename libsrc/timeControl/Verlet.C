@@ -2,7 +2,6 @@
 
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
-#include "io/DictionaryText.H"
 #include "io/TimeDirectory.H"
 #include "neighbours/NeighbourLoop.H"
 #include "particles/ParticleType.H"
@@ -10,7 +9,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 
 namespace gsph
 {
@@ -162,10 +160,10 @@ void Verlet::restore(const TimeDirectory& start, bool historyFound)
 {
     sinceEuler_ = 0;
     if (!historyFound) return;
-    const auto found = start.state.find(counterKey);
+    const std::optional<long> steps = start.stateCount(counterKey, "the steps since the last Euler step", 1e9);
     // Initial conditions that give a history (particleGen writes none) start a cycle.
-    if (found == start.state.end() && start.timeIndex == 0) return;
-    if (found == start.state.end())
+    if (!steps && start.timeIndex == 0) return;
+    if (!steps)
     {
         throw FatalError
         (
@@ -174,18 +172,8 @@ void Verlet::restore(const TimeDirectory& start, bool historyFound)
             start.whereState(counterKey)
         );
     }
-    const scalar steps = found->second;
-    if (!(steps >= 0) || steps != std::floor(steps) || steps > 1e9)
-    {
-        throw FatalError
-        (
-            "expected the steps since the last Euler step, a whole number of zero or more, found "
-          + dictionaryText::numberText(steps),
-            start.whereState(counterKey)
-        );
-    }
     // A cycle changed for the resumed run (eulerInterval) goes on from where the old one stood.
-    sinceEuler_ = static_cast<int>(steps) % eulerInterval_;
+    sinceEuler_ = static_cast<int>(*steps % eulerInterval_);
 }
 
 } // namespace gsph
