@@ -3,6 +3,7 @@
 #include "core/Dimension.H"
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 
 #include <cerrno>
 #include <cstdlib>
@@ -28,7 +29,7 @@ std::filesystem::path controlDict(const std::filesystem::path& caseDir)
 
 int DimensionDispatch::caseDimension(const std::filesystem::path& caseDir)
 {
-    if (!std::filesystem::exists(controlDict(caseDir))) return 2;
+    if (!dictionaryText::present(controlDict(caseDir))) return 2;
     return Dictionary::readFile(controlDict(caseDir)).getOrDefaultBounded<int>("dimension", 2, 2, 3);
 }
 

@@ -139,11 +139,17 @@ Dictionary Dictionary::readFile(const std::filesystem::path& file)
     {
         throw FatalError
         (
-            "cannot open dictionary: expected a readable file, found none",
+            "cannot open dictionary: expected a readable file, found " + dictionaryText::whatIsAt(file),
             dictionaryText::location(file.string(), 0, "")
         );
     }
     return readString(text, file.string());
+}
+
+
+Dictionary Dictionary::readFileIfPresent(const std::filesystem::path& file)
+{
+    return dictionaryText::present(file) ? readFile(file) : empty(file.string());
 }
 
 
@@ -345,6 +351,13 @@ std::string Dictionary::joined(const std::vector<Token>& tokens)
 }
 
 
+std::string Dictionary::quotedNote(const std::vector<Token>& tokens, const std::string& what)
+{
+    const bool quoted = tokens.size() == 1 && tokens.front().kind == Token::Kind::string;
+    return quoted ? " (a quoted string: write " + what + " without the quotes)" : "";
+}
+
+
 double Dictionary::toDouble(const Token& token, const std::string& key) const
 {
     double value = 0;
@@ -352,7 +365,7 @@ double Dictionary::toDouble(const Token& token, const std::string& key) const
     {
         throw FatalError
         (
-            "expected a number, found '" + joined({token}) + "'",
+            "expected a number, found '" + joined({token}) + "'" + quotedNote({token}, "a number"),
             whereAt(key, token.line)
         );
     }
@@ -385,7 +398,7 @@ void Dictionary::convertInteger(const Entry& entry, T& value) const
     {
         throw FatalError
         (
-            "expected an integer, found '" + joined(entry.tokens) + "'",
+            "expected an integer, found '" + joined(entry.tokens) + "'" + quotedNote(entry.tokens, "an integer"),
             where(entry.key)
         );
     }
@@ -420,7 +433,8 @@ void Dictionary::convert(const Entry& entry, bool& value) const
     {
         throw FatalError
         (
-            "expected a switch (true/false, on/off, yes/no), found '" + joined(entry.tokens) + "'",
+            "expected a switch (true/false, on/off, yes/no), found '" + joined(entry.tokens) + "'"
+          + quotedNote(entry.tokens, "a switch"),
             where(entry.key)
         );
     }

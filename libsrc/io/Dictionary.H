@@ -28,6 +28,9 @@ public:
     //- An empty dictionary standing for an optional file or block that is absent.
     static Dictionary empty(const std::string& fileName);
 
+    //- The dictionary in file, or an empty one named after it if nothing is there (an optional dictionary).
+    static Dictionary readFileIfPresent(const std::filesystem::path& file);
+
     //- Parse dictionary text; fileName is used in messages and to resolve #include.
     static Dictionary readString(const std::string& text, const std::string& fileName);
 
@@ -145,6 +148,9 @@ private:
 
     //- The value tokens as one canonical text ("a b", "(0 1)", "((0 0) (1 2))").
     static std::string joined(const std::vector<Token>& tokens);
+
+    //- The note for a message where the tokens, one quoted string, stand for `what` ("a number"); empty otherwise.
+    static std::string quotedNote(const std::vector<Token>& tokens, const std::string& what);
 
     //- Convert one token to a double; error naming the key if it is not a finite number.
     double toDouble(const Token& token, const std::string& key) const;

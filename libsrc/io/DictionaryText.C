@@ -67,6 +67,28 @@ bool readText(const fs::path& file, std::string& text)
 }
 
 
+bool present(const fs::path& path)
+{
+    std::error_code ec;
+    return fs::exists(fs::symlink_status(path, ec));
+}
+
+
+std::string whatIsAt(const fs::path& path)
+{
+    if (!present(path)) return "none";
+    std::error_code ec;
+    const fs::file_status target = fs::status(path, ec);
+    if (ec || !fs::exists(target))
+    {
+        return "a symbolic link that leads to no file (a loop of links, or a missing target)";
+    }
+    if (fs::is_directory(target)) return "a folder";
+    if (!fs::is_regular_file(target)) return "something that is not a regular file";
+    return "a file that cannot be read";
+}
+
+
 std::string canonicalName(const fs::path& file)
 {
     std::error_code ec;

@@ -1,7 +1,7 @@
 #pragma once
 // The text helpers that Dictionary and its Parser share: where an entry is
 // (file, line, key path), lists of words and numbers in messages, and reading
-// a file.
+// a file (and saying what stands in its place when it cannot be read).
 
 #include <charconv>
 #include <filesystem>
@@ -34,6 +34,12 @@ std::string numberText(const T& value)
 
 //- The text of a file (a leading UTF-8 byte-order mark dropped), or false if it cannot be read.
 bool readText(const std::filesystem::path& file, std::string& text);
+
+//- Whether anything is at path: a file, a folder, or a symbolic link even if it leads nowhere.
+bool present(const std::filesystem::path& path);
+
+//- What is at a path that is not a readable file, for a message ("none", "a folder", ...).
+std::string whatIsAt(const std::filesystem::path& path);
 
 //- The canonical form of an existing path (for include-cycle detection).
 std::string canonicalName(const std::filesystem::path& file);

@@ -129,7 +129,7 @@ TimeDirectory TimeDirectory::read(const std::filesystem::path& dir)
         }
     }
     const std::filesystem::path uniform = dir/"uniform"/"time";
-    if (std::filesystem::exists(uniform))
+    if (dictionaryText::present(uniform))
     {
         const Dictionary dict = Dictionary::readFile(uniform);
         result.time = dict.get<double>("value");

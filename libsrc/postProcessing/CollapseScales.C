@@ -32,8 +32,7 @@ CollapseScales CollapseScales::read(const std::filesystem::path& caseDir)
 {
     const scalar big = std::numeric_limits<scalar>::max();
     const std::filesystem::path sampleFile = caseDir/"system/surfaceSampleDict";
-    const Dictionary sampleDict = std::filesystem::exists(sampleFile)
-        ? Dictionary::readFile(sampleFile) : Dictionary::empty(sampleFile.string());
+    const Dictionary sampleDict = Dictionary::readFileIfPresent(sampleFile);
     const Dictionary particles = Dictionary::readFile(caseDir/"constant/particleProperties");
     const scalar h0 = sampleDict.found("referenceLength")
         ? sampleDict.getBounded<double>("referenceLength", 1e-12, big)

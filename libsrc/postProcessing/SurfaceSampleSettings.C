@@ -33,8 +33,7 @@ SurfaceSampleSettings SurfaceSampleSettings::read(const fs::path& caseDir)
 {
     const scalar big = std::numeric_limits<scalar>::max();
     const fs::path dictFile = caseDir/"system/surfaceSampleDict";
-    const Dictionary dict = fs::exists(dictFile)
-        ? Dictionary::readFile(dictFile) : Dictionary::empty(dictFile.string());
+    const Dictionary dict = Dictionary::readFileIfPresent(dictFile);
     dict.checkKeys({"origin", "binWidth", "frontThickness", "plotTimes", "snapshotTimes", "referenceLength",
         "section", "halfWidth"});
     const Dictionary particles = Dictionary::readFile(caseDir/"constant/particleProperties");

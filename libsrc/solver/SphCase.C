@@ -2,6 +2,7 @@
 
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "io/TimeName.H"
 #include "parallel/Communicator.H"
 #include "parallel/ProcessorDirectories.H"
@@ -187,7 +188,7 @@ SphCase SphCase::readAt
     // Written with every time but the initial one, which particleGen may leave without it.
     Communicator::world().onEveryRank([&]
     {
-        if (c.start.time != 0 && !std::filesystem::exists(startDir/"uniform"/"time"))
+        if (c.start.time != 0 && !dictionaryText::present(startDir/"uniform"/"time"))
         {
             throw FatalError
             (
@@ -200,8 +201,7 @@ SphCase SphCase::readAt
     startChecks::checkSpacing(particles, spacing, particleProps);
 
     const std::filesystem::path boundaryFile = caseDir/"constant/boundaryProperties";
-    const Dictionary boundaryDict = std::filesystem::exists(boundaryFile)
-      ? Dictionary::readFile(boundaryFile) : Dictionary::empty(boundaryFile.string());
+    const Dictionary boundaryDict = Dictionary::readFileIfPresent(boundaryFile);
     BoundaryConditions boundaries(boundaryDict, particles);
     boundaries.checkGroups(particles, c.start.time, boundaryDict);
     boundaries.checkPeriodicSpan(particles, spacing);
@@ -211,7 +211,7 @@ SphCase SphCase::readAt
     // The side walls of a narrow channel (absent: plane strain).
     const std::filesystem::path sidewallFile = caseDir/"constant/sidewallProperties";
     std::unique_ptr<SidewallFriction> sidewalls;
-    if (std::filesystem::exists(sidewallFile))
+    if (dictionaryText::present(sidewallFile))
     {
         const Dictionary sidewallDict = Dictionary::readFile(sidewallFile);
         sidewalls = SidewallFriction::create(sidewallDict);

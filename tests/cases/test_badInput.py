@@ -111,6 +111,23 @@ def remove(case, rel):
         os.remove(p)
 
 
+def link_in_place(case, rel, target):
+    """Put a symbolic link to target (relative to rel's folder) in place of rel."""
+    remove(case, rel)
+    os.symlink(target, path_of(case, rel))
+
+
+def link_loop_in_place(case, rel):
+    """Put two symbolic links that lead to each other in place of rel."""
+    link_in_place(case, rel, os.path.basename(rel) + ".loop")
+    os.symlink(os.path.basename(rel), path_of(case, rel + ".loop"))
+
+
+def folder_in_place(case, rel):
+    remove(case, rel)
+    os.makedirs(path_of(case, rel))
+
+
 def write_bytes(case, rel, data):
     with open(path_of(case, rel), "wb") as f:
         f.write(data)
@@ -301,6 +318,9 @@ def defects():
     add(Defect("controlDict: endTime abc", S,
                lambda c: set_value(c, CONTROL, "endTime", "abc"),
                CONTROL, "endTime", ["abc"]))
+    add(Defect('controlDict: endTime "0.5" (a number in quotes)', S,
+               lambda c: set_value(c, CONTROL, "endTime", '"0.5"'), CONTROL, "endTime",
+               ["a quoted string: write a number without the quotes"]))
     add(Defect("controlDict: maxCo (1 2)", S,
                lambda c: set_value(c, CONTROL, "maxCo", "(1 2)"),
                CONTROL, "maxCo", ["(1 2)"]))
@@ -613,6 +633,18 @@ def defects():
                lambda c: set_binary(c, "0/density", 5, "<d", -1550.0), "0", None, ["density"]))
     add(Defect("constant/particleProperties a folder", G,
                lambda c: os.makedirs(path_of(c, PPROPS)), PPROPS, None, ["a folder"]))
+    # What stands in place of a dictionary is named, and an optional one is not taken as absent.
+    add(Defect("system/controlDict a loop of symbolic links", S,
+               lambda c: link_loop_in_place(c, "system/controlDict"), "system/controlDict", None,
+               ["a symbolic link that leads to no file"]))
+    add(Defect("constant/sidewallProperties a symbolic link to nothing", S,
+               lambda c: link_in_place(c, "constant/sidewallProperties", "nowhere"),
+               "constant/sidewallProperties", None, ["a symbolic link that leads to no file"]))
+    add(Defect("constant/boundaryProperties a folder", S,
+               lambda c: folder_in_place(c, "constant/boundaryProperties"), "constant/boundaryProperties", None,
+               ["found a folder"]))
+    add(Defect("system/particleGenDict a loop of symbolic links", G,
+               lambda c: link_loop_in_place(c, GEN), GEN, None, ["a symbolic link that leads to no file"]))
     add(Defect("particleGenDict: a wall named twice", G,
                lambda c: replace(c, GEN, "walls       (left right bottom);", "walls       (left left bottom);"),
                GEN, "walls", ["named twice"]))

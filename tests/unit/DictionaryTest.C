@@ -588,6 +588,33 @@ TEST(Dictionary, reportsWrongTypes)
     expectError([&] { dict.get<std::vector<gsph::Vector>>("x"); }, {"expected a list of vectors"});
 }
 
+TEST(Dictionary, saysWhenQuotesAreTheFault)
+{
+    const Dictionary dict = Dictionary::readString
+    (
+        "t \"0.002\";\nn \"4\";\nb \"yes\";\nx abc;\nw \"abc\";\n", "test.dict"
+    );
+    const std::string note = "(a quoted string: write ";
+    expectError
+    (
+        [&] { dict.get<double>("t"); },
+        {"expected a number, found '0.002' " + note + "a number without the quotes)", "line 1", "key 't'"}
+    );
+    expectError([&] { dict.get<int>("n"); }, {note + "an integer without the quotes)", "line 2"});
+    expectError([&] { dict.get<bool>("b"); }, {note + "a switch without the quotes)", "line 3"});
+    // A quoted word is quoted too; an unquoted one gets no such note.
+    expectError([&] { dict.get<double>("w"); }, {"found 'abc' " + note, "line 5"});
+    try
+    {
+        dict.get<double>("x");
+        ADD_FAILURE() << "an unquoted word was read as a number";
+    }
+    catch (const FatalError& error)
+    {
+        EXPECT_EQ(std::string(error.what()).find("quoted"), std::string::npos) << error.what();
+    }
+}
+
 TEST(Dictionary, reportsValuesOutOfBounds)
 {
     const Dictionary dict = Dictionary::readString("cfl 1.5;\nn -1;\nalpha 0.5;\n", "test.dict");

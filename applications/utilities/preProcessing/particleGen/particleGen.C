@@ -14,6 +14,7 @@
 #include "equationOfState/TaitEquationOfState.H"
 #include "io/AtomicDirectory.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "io/TimeDirectory.H"
 #include "io/TimeName.H"
 #include "particles/ParticleSet.H"
@@ -379,8 +380,7 @@ std::string particleProperties(const ParticleSet& p, size_t nMaterial, scalar dx
 //- A numeric entry of a system/ dictionary of the case, or value if the file or the entry is absent.
 scalar systemEntry(const std::filesystem::path& caseDir, const std::string& file, const std::string& key, scalar value)
 {
-    const auto path = caseDir/"system"/file;
-    return std::filesystem::exists(path) ? Dictionary::readFile(path).getOrDefault<double>(key, value) : value;
+    return Dictionary::readFileIfPresent(caseDir/"system"/file).getOrDefault<double>(key, value);
 }
 
 } // namespace
@@ -447,12 +447,13 @@ int main(int argc, char** argv)
 
             // Checked before 0/ is written, so that a record that cannot be written leaves nothing.
             const std::filesystem::path record = caseDir/"constant/particleProperties";
-            if (std::filesystem::exists(record) && !std::filesystem::is_regular_file(record))
+            std::error_code notAFile;
+            if (dictionaryText::present(record) && !std::filesystem::is_regular_file(record, notAFile))
             {
                 throw FatalError
                 (
                     "cannot write particleGen's record of the particles there: expected a file or nothing, "
-                    "found a folder or another kind of entry",
+                    "found " + dictionaryText::whatIsAt(record),
                     FatalError::inFile(record)
                 );
             }
