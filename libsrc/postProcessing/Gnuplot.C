@@ -41,6 +41,12 @@ Gnuplot::Gnuplot(std::filesystem::path plotsDir)
 }
 
 
+std::optional<Gnuplot> Gnuplot::ifWanted(bool wanted, std::filesystem::path plotsDir)
+{
+    return wanted ? std::optional<Gnuplot>(Gnuplot(std::move(plotsDir))) : std::nullopt;
+}
+
+
 std::filesystem::path Gnuplot::plot
 (
     const std::string& name,

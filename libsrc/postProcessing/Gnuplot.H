@@ -4,6 +4,7 @@
 // to data files relative to the plots folder, where gnuplot is run.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace gsph
@@ -16,6 +17,9 @@ public:
     //- Plots written into plotsDir (created on the first plot); error if gnuplot is not on PATH,
     //- so that an application can make one before it writes anything.
     explicit Gnuplot(std::filesystem::path plotsDir);
+
+    //- A Gnuplot for plotsDir if plots are wanted (with its check for gnuplot), none otherwise.
+    static std::optional<Gnuplot> ifWanted(bool wanted, std::filesystem::path plotsDir);
 
     //- Write <name>.gp (a width x height pixel pngcairo terminal, the output, then body), run gnuplot in the plots folder, return <name>.png; error if gnuplot fails.
     std::filesystem::path plot

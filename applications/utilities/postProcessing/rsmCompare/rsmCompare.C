@@ -315,11 +315,8 @@ int main(int argc, char** argv)
 
             const std::string table = tableText(referenceName, tauC, times, references, runs);
             // Found before any file is written: without gnuplot the plots fail, and the data would be left.
-            std::optional<Gnuplot> gnuplot;
-            if (!app.options().count("noPlots"))
-            {
-                gnuplot.emplace(caseDir/"postProcessing/plots");
-            }
+            const std::optional<Gnuplot> gnuplot =
+                Gnuplot::ifWanted(!app.options().count("noPlots"), caseDir/"postProcessing/plots");
             const fs::path outDir = caseDir/"postProcessing"/name;
             fs::create_directories(outDir);
             AtomicDirectory::writeFileAtomic(outDir/"rsmTable.dat", table);

@@ -429,11 +429,8 @@ int main(int argc, char** argv)
             const std::vector<ParticleSnapshot> snapshots = ParticleSnapshot::readAll(caseDir, times, s);
             profiles.merge(readEarlierSamples(caseDir, times, selected, s));
             // Before any file is written too: without gnuplot the plots fail, and the data would be left.
-            std::optional<Gnuplot> gnuplot;
-            if (!app.options().count("noPlots"))
-            {
-                gnuplot.emplace(caseDir/"postProcessing/plots");
-            }
+            const std::optional<Gnuplot> gnuplot =
+                Gnuplot::ifWanted(!app.options().count("noPlots"), caseDir/"postProcessing/plots");
             for (const auto& [file, text] : pending)
             {
                 fs::create_directories(file.parent_path());
