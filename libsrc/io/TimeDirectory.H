@@ -22,6 +22,11 @@ struct TimeDirectory
     scalar time = 0;
     //- Step index.
     long timeIndex = 0;
+    //- The run state's key of the last step's length, which the solver writes.
+    static constexpr const char* deltaTKey = "deltaT";
+    //- The run state's key of the time since which the material has been at rest (-1: moving).
+    static constexpr const char* restSinceKey = "restSince";
+
     //- Named scalars of the run's state (last step size, rest timer, ...).
     std::map<std::string, scalar> state;
     //- Where each entry of state was read ("file 'F', line L, key 'K'").

@@ -3,6 +3,7 @@
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
 #include "io/DictionaryText.H"
+#include "io/TimeDirectory.H"
 
 #include <algorithm>
 #include <charconv>
@@ -90,7 +91,7 @@ bool reachedTime
     const scalar lastInterval = times.size() > 1 ? last - times[times.size() - 2].first : 0;
     if (t <= last + 0.5*lastInterval || sameTime(t, last)) return true;
     const std::filesystem::path state = dir/times.back().second/"uniform"/"time";
-    return dictionaryText::present(state) && Dictionary::readFile(state).getOrDefault<double>("restSince", -1) >= 0;
+    return dictionaryText::present(state) && Dictionary::readFile(state).getOrDefault<double>(TimeDirectory::restSinceKey, -1) >= 0;
 }
 
 bool namesTime(const std::string& name, scalar t)

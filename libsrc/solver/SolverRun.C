@@ -137,8 +137,8 @@ std::string SolverRun::write(bool timeDirectory)
     TimeDirectory out;
     out.time = t_;
     out.timeIndex = step_;
-    out.state["deltaT"] = deltaT_;
-    out.state["restSince"] = case_.rest.restSince();
+    out.state[TimeDirectory::deltaTKey] = deltaT_;
+    out.state[TimeDirectory::restSinceKey] = case_.rest.restSince();
     for (const auto& [key, value] : case_.integrator->state()) out.state[key] = value;
     const Outlets& outlets = case_.system->boundaries().outlets();
     if (outlets.any())

@@ -288,7 +288,8 @@ SphCase SphCase::readAt
     c.integrator->restore(c.start, missing.empty());
     c.system->boundaries().outlets().restore(c.start);
     startChecks::checkRunState(c.start, *c.integrator, c.system->boundaries().outlets());
-    if (c.start.state.count("restSince")) c.rest.setRestSince(c.start.state.at("restSince"));
+    const auto restSince = c.start.state.find(TimeDirectory::restSinceKey);
+    if (restSince != c.start.state.end()) c.rest.setRestSince(restSince->second);
     return c;
 }
 

@@ -183,19 +183,19 @@ void checkCarriedFields
 void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator, const Outlets& outlets)
 {
     // The entries SolverRun writes with every time, then the scheme's and the outlets'.
-    std::vector<std::string> kept{"deltaT", "restSince"};
+    std::vector<std::string> kept{TimeDirectory::deltaTKey, TimeDirectory::restSinceKey};
     for (const auto& entry : integrator.state()) kept.push_back(entry.first);
     if (outlets.any())
     {
         for (const auto& entry : outlets.state()) kept.push_back(entry.first);
     }
-    if (start.timeIndex > 0 && !start.state.count("restSince"))
+    if (start.timeIndex > 0 && !start.state.count(TimeDirectory::restSinceKey))
     {
         throw FatalError
         (
             "missing: the rest timer, which every time a run writes holds; resumed from here, the run would"
             " not follow the one that wrote it",
-            start.whereState("restSince")
+            start.whereState(TimeDirectory::restSinceKey)
         );
     }
     // Outlets added for the resumed run start with nothing removed; one count without the other is damage.
@@ -214,7 +214,7 @@ void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator,
         std::cout << "Note: the start time holds no outlets' record (outletMass, outletParticles): the outlets"
                   << " start with nothing removed\n\n";
     }
-    const auto restSince = start.state.find("restSince");
+    const auto restSince = start.state.find(TimeDirectory::restSinceKey);
     if (restSince != start.state.end() && restSince->second != -1
         && !(restSince->second >= 0 && restSince->second <= start.time))
     {
@@ -222,16 +222,16 @@ void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator,
         (
             "expected the time the material came to rest, up to the start time " + dictionaryText::numberText(start.time)
           + ", or -1 (not at rest), found " + dictionaryText::numberText(restSince->second),
-            start.whereState("restSince")
+            start.whereState(TimeDirectory::restSinceKey)
         );
     }
-    const auto deltaT = start.state.find("deltaT");
+    const auto deltaT = start.state.find(TimeDirectory::deltaTKey);
     if (deltaT != start.state.end() && !(deltaT->second > 0) && start.timeIndex > 0)
     {
         throw FatalError
         (
             "expected the last step's size, a positive number, found " + dictionaryText::numberText(deltaT->second),
-            start.whereState("deltaT")
+            start.whereState(TimeDirectory::deltaTKey)
         );
     }
     std::string unread;
