@@ -64,6 +64,16 @@ std::string lowerCase(std::string text)
     return text;
 }
 
+//- Parse text as a switch (true/false, on/off, yes/no, in any case).
+bool parseSwitch(const std::string& text, bool& value)
+{
+    const std::string word = lowerCase(text);
+    const bool on = word == "true" || word == "on" || word == "yes";
+    const bool off = word == "false" || word == "off" || word == "no";
+    value = on;
+    return on || off;
+}
+
 //- Edit distance (insertions, deletions, substitutions, adjacent transpositions).
 std::size_t editDistance(const std::string& a, const std::string& b)
 {
@@ -351,10 +361,15 @@ std::string Dictionary::joined(const std::vector<Token>& tokens)
 }
 
 
-std::string Dictionary::quotedNote(const std::vector<Token>& tokens, const std::string& what)
+std::string Dictionary::quotedNote
+(
+    const std::vector<Token>& tokens,
+    const std::string& what,
+    const std::function<bool(const std::string&)>& reads
+)
 {
     const bool quoted = tokens.size() == 1 && tokens.front().kind == Token::Kind::string;
-    return quoted ? " (a quoted string: write " + what + " without the quotes)" : "";
+    return quoted && reads(tokens.front().text) ? " (a quoted string: write " + what + " without the quotes)" : "";
 }
 
 
@@ -365,7 +380,8 @@ double Dictionary::toDouble(const Token& token, const std::string& key) const
     {
         throw FatalError
         (
-            "expected a number, found '" + joined({token}) + "'" + quotedNote({token}, "a number"),
+            "expected a number, found '" + joined({token}) + "'"
+          + quotedNote({token}, "a number", [](const std::string& text) { double v; return parseDouble(text, v); }),
             whereAt(key, token.line)
         );
     }
@@ -398,7 +414,8 @@ void Dictionary::convertInteger(const Entry& entry, T& value) const
     {
         throw FatalError
         (
-            "expected an integer, found '" + joined(entry.tokens) + "'" + quotedNote(entry.tokens, "an integer"),
+            "expected an integer, found '" + joined(entry.tokens) + "'"
+          + quotedNote(entry.tokens, "an integer", [](const std::string& text) { T v; return parseInteger(text, v); }),
             where(entry.key)
         );
     }
@@ -419,22 +436,13 @@ void Dictionary::convert(const Entry& entry, long& value) const
 
 void Dictionary::convert(const Entry& entry, bool& value) const
 {
-    const std::string word = lowerCase(joined(entry.tokens));
     const bool isWord = entry.tokens.size() == 1 && entry.tokens.front().kind == Token::Kind::word;
-    if (isWord && (word == "true" || word == "on" || word == "yes"))
-    {
-        value = true;
-    }
-    else if (isWord && (word == "false" || word == "off" || word == "no"))
-    {
-        value = false;
-    }
-    else
+    if (!isWord || !parseSwitch(entry.tokens.front().text, value))
     {
         throw FatalError
         (
             "expected a switch (true/false, on/off, yes/no), found '" + joined(entry.tokens) + "'"
-          + quotedNote(entry.tokens, "a switch"),
+          + quotedNote(entry.tokens, "a switch", [](const std::string& text) { bool v; return parseSwitch(text, v); }),
             where(entry.key)
         );
     }

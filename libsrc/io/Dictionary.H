@@ -11,6 +11,7 @@
 #include "core/Dimension.H"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,7 +29,8 @@ public:
     //- An empty dictionary standing for an optional file or block that is absent.
     static Dictionary empty(const std::string& fileName);
 
-    //- The dictionary in file, or an empty one named after it if nothing is there (an optional dictionary).
+    //- The dictionary in file, or an empty one named after it if nothing is there (an optional
+    //- dictionary); anything else in its place (a folder, a link to nothing) is an error, as in readFile.
     static Dictionary readFileIfPresent(const std::filesystem::path& file);
 
     //- Parse dictionary text; fileName is used in messages and to resolve #include.
@@ -149,8 +151,14 @@ private:
     //- The value tokens as one canonical text ("a b", "(0 1)", "((0 0) (1 2))").
     static std::string joined(const std::vector<Token>& tokens);
 
-    //- The note for a message where the tokens, one quoted string, stand for `what` ("a number"); empty otherwise.
-    static std::string quotedNote(const std::vector<Token>& tokens, const std::string& what);
+    //- The note for a message where the tokens are one quoted string that, unquoted, reads as `what`
+    //- ("a number") by reads; empty otherwise.
+    static std::string quotedNote
+    (
+        const std::vector<Token>& tokens,
+        const std::string& what,
+        const std::function<bool(const std::string&)>& reads
+    );
 
     //- Convert one token to a double; error naming the key if it is not a finite number.
     double toDouble(const Token& token, const std::string& key) const;

@@ -16,6 +16,7 @@ using dictionaryText::joinPath;
 using dictionaryText::joinWords;
 using dictionaryText::location;
 using dictionaryText::readText;
+using dictionaryText::whatIsAt;
 
 namespace fs = std::filesystem;
 
@@ -329,7 +330,7 @@ void Dictionary::Parser::parseDirective(Dictionary& dict, const Token& directive
         fail
         (
             "cannot open included file: expected a readable file '" + file.string()
-          + "', found none",
+          + "', found " + whatIsAt(file),
             name.line,
             ""
         );

@@ -69,23 +69,27 @@ bool readText(const fs::path& file, std::string& text)
 
 bool present(const fs::path& path)
 {
+    // A path that cannot be examined (a loop of links above it) counts as there: it is never taken as absent.
     std::error_code ec;
-    return fs::exists(fs::symlink_status(path, ec));
+    return fs::symlink_status(path, ec).type() != fs::file_type::not_found;
 }
 
 
 std::string whatIsAt(const fs::path& path)
 {
-    if (!present(path)) return "none";
     std::error_code ec;
+    const fs::file_status entry = fs::symlink_status(path, ec);
+    if (entry.type() == fs::file_type::not_found) return "none";
+    if (ec) return "a path that cannot be examined (" + ec.message() + ")";
     const fs::file_status target = fs::status(path, ec);
-    if (ec || !fs::exists(target))
+    if (fs::is_symlink(entry) && (ec || !fs::exists(target)))
     {
         return "a symbolic link that leads to no file (a loop of links, or a missing target)";
     }
+    if (ec) return "a path that cannot be examined (" + ec.message() + ")";
     if (fs::is_directory(target)) return "a folder";
-    if (!fs::is_regular_file(target)) return "something that is not a regular file";
-    return "a file that cannot be read";
+    if (fs::is_regular_file(target)) return "a file";
+    return "something that is neither a file nor a folder";
 }
 
 

@@ -38,7 +38,7 @@ bool readText(const std::filesystem::path& file, std::string& text);
 //- Whether anything is at path: a file, a folder, or a symbolic link even if it leads nowhere.
 bool present(const std::filesystem::path& path);
 
-//- What is at a path that is not a readable file, for a message ("none", "a folder", ...).
+//- What is at path, for a message: "none", "a folder", "a file", "a symbolic link that leads to no file ...", ...
 std::string whatIsAt(const std::filesystem::path& path);
 
 //- The canonical form of an existing path (for include-cycle detection).

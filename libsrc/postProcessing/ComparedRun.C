@@ -2,6 +2,7 @@
 
 #include "core/FatalError.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "postProcessing/CollapseScales.H"
 
 namespace gsph
@@ -18,9 +19,14 @@ ComparedRun ComparedRun::read
 {
     ComparedRun run;
     run.caseDir = (caseDir/runDir).lexically_normal();
-    if (!std::filesystem::is_directory(run.caseDir))
+    std::error_code ec;
+    if (!std::filesystem::is_directory(run.caseDir, ec))
     {
-        throw FatalError("expected the run's case folder '" + run.caseDir.string() + "', found none", where);
+        throw FatalError
+        (
+            "expected the run's case folder '" + run.caseDir.string() + "', found " + dictionaryText::whatIsAt(run.caseDir),
+            where
+        );
     }
     // "." is labelled by the case folder's name (the path normalises to ".../name/").
     run.label = runDir == "." ? run.caseDir.parent_path().filename().string() : runDir;

@@ -1,6 +1,7 @@
 #include "postProcessing/SurfaceProfile.H"
 
 #include "core/FatalError.H"
+#include "io/DictionaryText.H"
 #include "particles/ParticleType.H"
 #include "postProcessing/GrainClusters.H"
 #include "postProcessing/Polyline.H"
@@ -124,7 +125,8 @@ SurfaceProfile SurfaceProfile::readFile(const std::filesystem::path& file)
     {
         throw FatalError
         (
-            "cannot open the surface profile: expected a readable two-column file, found none",
+            "cannot open the surface profile: expected a readable two-column file, found "
+          + dictionaryText::whatIsAt(file),
             "file '" + file.string() + "'"
         );
     }

@@ -124,6 +124,7 @@ def link_loop_in_place(case, rel):
 
 
 def folder_in_place(case, rel):
+    """Put an empty folder in place of rel."""
     remove(case, rel)
     os.makedirs(path_of(case, rel))
 

@@ -1,4 +1,5 @@
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 
 #include "core/FatalError.H"
 
@@ -472,7 +473,34 @@ TEST(Dictionary, reportsMissingFile)
         [&] { Dictionary::readFile(file); },
         {"cannot open dictionary", "file '" + file.string() + "'"}
     );
-    expectError([&] { Dictionary::readFile(dir.path); }, {"cannot open dictionary"});
+    expectError([&] { Dictionary::readFile(dir.path); }, {"cannot open dictionary", "found a folder"});
+}
+
+TEST(Dictionary, namesWhatStandsInPlaceOfADictionary)
+{
+    const TempDir dir("inPlace");
+    const fs::path file = dir.write("controlDict", "a 1;\n");
+    const fs::path absent = dir.path/"absent";
+    const fs::path dangling = dir.path/"dangling";
+    const fs::path loop = dir.path/"loop";
+    fs::create_symlink("nowhere", dangling);
+    fs::create_symlink("loop.back", loop);
+    fs::create_symlink("loop", dir.path/"loop.back");
+    EXPECT_FALSE(gsph::dictionaryText::present(absent));
+    for (const fs::path& path : {file, dir.path, dangling, loop}) EXPECT_TRUE(gsph::dictionaryText::present(path)) << path;
+    EXPECT_EQ(gsph::dictionaryText::whatIsAt(absent), "none");
+    EXPECT_EQ(gsph::dictionaryText::whatIsAt(file), "a file");
+    EXPECT_EQ(gsph::dictionaryText::whatIsAt(dir.path), "a folder");
+    const std::string noFile = "a symbolic link that leads to no file";
+    // Nothing at the path: an optional dictionary is empty; a link to nothing or a loop is an error.
+    EXPECT_TRUE(Dictionary::readFileIfPresent(absent).keys().empty());
+    EXPECT_EQ(Dictionary::readFileIfPresent(file).get<int>("a"), 1);
+    for (const fs::path& path : {dangling, loop})
+    {
+        EXPECT_EQ(gsph::dictionaryText::whatIsAt(path).rfind(noFile, 0), 0u) << path;
+        expectError([&] { Dictionary::readFileIfPresent(path); }, {"cannot open dictionary", noFile, path.string()});
+    }
+    expectError([&] { Dictionary::readFileIfPresent(dir.path); }, {"found a folder"});
 }
 
 TEST(Dictionary, reportsEmptyDictionary)
@@ -602,16 +630,19 @@ TEST(Dictionary, saysWhenQuotesAreTheFault)
     );
     expectError([&] { dict.get<int>("n"); }, {note + "an integer without the quotes)", "line 2"});
     expectError([&] { dict.get<bool>("b"); }, {note + "a switch without the quotes)", "line 3"});
-    // A quoted word is quoted too; an unquoted one gets no such note.
-    expectError([&] { dict.get<double>("w"); }, {"found 'abc' " + note, "line 5"});
-    try
+    // No note where the quotes are not the fault: a word, quoted or not, that is no number.
+    for (const std::string key : {"w", "x"})
     {
-        dict.get<double>("x");
-        ADD_FAILURE() << "an unquoted word was read as a number";
-    }
-    catch (const FatalError& error)
-    {
-        EXPECT_EQ(std::string(error.what()).find("quoted"), std::string::npos) << error.what();
+        try
+        {
+            dict.get<double>(key);
+            ADD_FAILURE() << "the word of '" << key << "' was read as a number";
+        }
+        catch (const FatalError& error)
+        {
+            EXPECT_NE(std::string(error.what()).find("found 'abc'"), std::string::npos) << error.what();
+            EXPECT_EQ(std::string(error.what()).find("quoted"), std::string::npos) << error.what();
+        }
     }
 }
 

@@ -27,6 +27,7 @@
 #include "core/FatalError.H"
 #include "io/AtomicDirectory.H"
 #include "io/Dictionary.H"
+#include "io/DictionaryText.H"
 #include "postProcessing/CollapseScales.H"
 #include "postProcessing/ComparedRun.H"
 #include "postProcessing/ComparisonTime.H"
@@ -116,9 +117,14 @@ std::vector<SampledSurface> readMeasured(const Dictionary& dict, const fs::path&
             throw FatalError("expected a measured profile for t = " + time.label + ", found none", dict.where("references"));
         }
         const fs::path file = caseDir/refs.get<std::string>(key);
-        if (!fs::is_regular_file(file))
+        std::error_code ec;
+        if (!fs::is_regular_file(file, ec))
         {
-            throw FatalError("expected the measured profile file '" + file.string() + "', found none", refs.where(key));
+            throw FatalError
+            (
+                "expected the measured profile file '" + file.string() + "', found " + dictionaryText::whatIsAt(file),
+                refs.where(key)
+            );
         }
         references.push_back(SampledSurface::measured(file));
     }
@@ -289,11 +295,13 @@ int main(int argc, char** argv)
             else
             {
                 const fs::path refDir = (caseDir/dict.get<std::string>("reference")).lexically_normal();
-                if (!fs::is_directory(refDir))
+                std::error_code ec;
+                if (!fs::is_directory(refDir, ec))
                 {
                     throw FatalError
                     (
-                        "expected the reference surfaceSample folder '" + refDir.string() + "', found none",
+                        "expected the reference surfaceSample folder '" + refDir.string() + "', found "
+                      + dictionaryText::whatIsAt(refDir),
                         dict.where("reference")
                     );
                 }

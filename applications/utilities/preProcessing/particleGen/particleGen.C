@@ -447,8 +447,10 @@ int main(int argc, char** argv)
 
             // Checked before 0/ is written, so that a record that cannot be written leaves nothing.
             const std::filesystem::path record = caseDir/"constant/particleProperties";
-            std::error_code notAFile;
-            if (dictionaryText::present(record) && !std::filesystem::is_regular_file(record, notAFile))
+            // A link to nothing is written over, as nothing is.
+            std::error_code ec;
+            const std::filesystem::file_status recordStatus = std::filesystem::status(record, ec);
+            if (std::filesystem::exists(recordStatus) && !std::filesystem::is_regular_file(recordStatus))
             {
                 throw FatalError
                 (
@@ -459,7 +461,7 @@ int main(int argc, char** argv)
             }
             TimeDirectory initial;
             initial.fields = p.stateFields();
-            initial.state["deltaT"] = 0;
+            initial.state[TimeDirectory::deltaTKey] = 0;
             initial.write(caseDir, WriteFormat::binary, 6);
             AtomicDirectory::writeFileAtomic(record, particleProperties(p, nMaterial, dx, h0, l0, gateGroup));
 
