@@ -148,22 +148,22 @@ bool Outlets::drain(ParticleSet& particles)
 
 std::map<std::string, double> Outlets::state() const
 {
-    return {{"outletMass", mass_}, {"outletParticles", static_cast<double>(count_)}};
+    return {{massKey, mass_}, {countKey, static_cast<double>(count_)}};
 }
 
 void Outlets::restore(const TimeDirectory& start)
 {
-    const auto mass = start.state.find("outletMass");
+    const auto mass = start.state.find(massKey);
     mass_ = mass == start.state.end() ? 0 : mass->second;
     if (!(mass_ >= 0))
     {
         throw FatalError
         (
             "expected the mass removed by the outlets, zero or more, found " + dictionaryText::numberText(mass_),
-            start.whereState("outletMass")
+            start.whereState(massKey)
         );
     }
-    count_ = start.stateCount("outletParticles", "the number of particles removed by the outlets", 1e15)
+    count_ = start.stateCount(countKey, "the number of particles removed by the outlets", 1e15)
         .value_or(0);
 }
 

@@ -55,6 +55,11 @@ public:
     //- The number of material particles removed so far, over every rank.
     long count() const { return count_; }
 
+    //- The run state's key of the mass the outlets have removed.
+    static constexpr const char* massKey = "outletMass";
+    //- The run state's key of the number of particles the outlets have removed.
+    static constexpr const char* countKey = "outletParticles";
+
     //- The run's state entries: the mass and number removed.
     std::map<std::string, double> state() const;
 

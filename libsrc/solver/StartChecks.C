@@ -199,9 +199,10 @@ void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator,
         );
     }
     // Outlets added for the resumed run start with nothing removed; one count without the other is damage.
-    if (outlets.any() && start.timeIndex > 0 && start.state.count("outletMass") != start.state.count("outletParticles"))
+    const bool massFound = start.state.count(Outlets::massKey) > 0;
+    if (outlets.any() && start.timeIndex > 0 && massFound != (start.state.count(Outlets::countKey) > 0))
     {
-        const std::string absent = start.state.count("outletMass") ? "outletParticles" : "outletMass";
+        const std::string absent = massFound ? Outlets::countKey : Outlets::massKey;
         throw FatalError
         (
             "missing: the outlets' record holds the mass removed or the particles removed, not both; resumed"
@@ -209,10 +210,10 @@ void checkRunState(const TimeDirectory& start, const TimeIntegrator& integrator,
             start.whereState(absent)
         );
     }
-    if (outlets.any() && start.timeIndex > 0 && !start.state.count("outletMass") && Communicator::world().master())
+    if (outlets.any() && start.timeIndex > 0 && !massFound && Communicator::world().master())
     {
-        std::cout << "Note: the start time holds no outlets' record (outletMass, outletParticles): the outlets"
-                  << " start with nothing removed\n\n";
+        std::cout << "Note: the start time holds no outlets' record (" << Outlets::massKey << ", " << Outlets::countKey
+                  << "): the outlets start with nothing removed\n\n";
     }
     const auto restSince = start.state.find(TimeDirectory::restSinceKey);
     if (restSince != start.state.end() && restSince->second != -1
